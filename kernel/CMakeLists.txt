@@ -1,0 +1,33 @@
+# SPDX-License-Identifier: MIT
+# The kernel: everything but physics. Each subfolder is one module; its .cpp
+# files are picked up here so that modules can be added without editing this file.
+file(GLOB GRANULA_KERNEL_SOURCES CONFIGURE_DEPENDS
+  "${CMAKE_CURRENT_SOURCE_DIR}/*/*.cpp")
+list(FILTER GRANULA_KERNEL_SOURCES EXCLUDE REGEX ".*/cli/main\\.cpp$")
+
+add_library(granula_kernel STATIC ${GRANULA_KERNEL_SOURCES})
+target_include_directories(granula_kernel PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
+target_include_directories(granula_kernel SYSTEM PUBLIC "${VALIJSON_INCLUDE_DIR}")
+target_compile_definitions(granula_kernel PUBLIC BOOST_DLL_USE_STD_FS)
+target_link_libraries(granula_kernel PUBLIC
+  granula::sdk Boost::headers Boost::program_options nlohmann_json::nlohmann_json
+  spdlog::spdlog fmt::fmt Eigen3::Eigen OpenMP::OpenMP_CXX ${CMAKE_DL_LIBS})
+
+# Kernel's own JSON schema, embedded like a plugin's.
+set(kernel_schema_cpp "${CMAKE_CURRENT_BINARY_DIR}/kernel_schema.cpp")
+add_custom_command(OUTPUT "${kernel_schema_cpp}"
+  COMMAND "${CMAKE_COMMAND}" -DINPUT=${CMAKE_CURRENT_SOURCE_DIR}/config/kernel_schema.json
+          -DOUTPUT=${kernel_schema_cpp} -DSYMBOL=granula_kernel_schema_json
+          -P "${CMAKE_CURRENT_SOURCE_DIR}/config/EmbedText.cmake"
+  DEPENDS config/kernel_schema.json config/EmbedText.cmake VERBATIM)
+set(default_scene_cpp "${CMAKE_CURRENT_BINARY_DIR}/default_scene.cpp")
+add_custom_command(OUTPUT "${default_scene_cpp}"
+  COMMAND "${CMAKE_COMMAND}" -DINPUT=${CMAKE_SOURCE_DIR}/configs/default.json
+          -DOUTPUT=${default_scene_cpp} -DSYMBOL=granula_default_scene_json
+          -P "${CMAKE_CURRENT_SOURCE_DIR}/config/EmbedText.cmake"
+  DEPENDS ${CMAKE_SOURCE_DIR}/configs/default.json config/EmbedText.cmake VERBATIM)
+target_sources(granula_kernel PRIVATE "${kernel_schema_cpp}" "${default_scene_cpp}")
+
+add_executable(granula cli/main.cpp)
+target_link_libraries(granula PRIVATE granula_kernel)
+# Plugins are found relative to the executable: <bin>/../lib/granula/plugins.

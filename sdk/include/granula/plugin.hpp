@@ -1,0 +1,194 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+// The plugin base class and the interfaces the kernel offers it.
+//
+// Life of a plugin object:
+//   create(params)  ->  declare(Declarations&)  ->  setup(SetupContext&)
+//   -> report_time_step()  ->  per step: the stage methods of its roles
+//   -> finish().
+// Every stage method receives a whole batch; a plugin loops over it itself
+// (OpenMP inside the plugin is welcome: each pair or particle is written by one
+// iteration only, so results stay deterministic for a given thread count).
+#include <cstddef>
+#include <cstdint>
+#include <limits>
+
+#include "granula/abi.hpp"
+#include "granula/span.hpp"
+#include "granula/vec3.hpp"
+#include "granula/views.hpp"
+
+#if defined(__GNUC__)
+#define GRANULA_VISIBLE __attribute__((visibility("default")))
+#else
+#define GRANULA_VISIBLE
+#endif
+
+namespace granula {
+
+// How a plugin uses a per-particle or per-wall-element field.
+enum class FieldUse : int {
+  kProvide = 0,  // the plugin brings the field (created with `initial`; another
+                 // plugin may provide the same name with the same meaning)
+  kRequire = 1,  // the field must be provided by the kernel or another plugin
+};
+
+// Called during declare(): what the plugin needs from the store. Names are
+// lower snake case; `unit` is SI ("m^3", "kg", "1").
+class GRANULA_VISIBLE Declarations {
+ public:
+  virtual ParticleScalarId particle_scalar(const char* name, FieldUse use, double initial, const char* unit) = 0;
+  virtual ParticleVec3Id particle_vec3(const char* name, FieldUse use, const char* unit) = 0;
+  virtual WallScalarId wall_scalar(const char* name, FieldUse use, double initial, const char* unit) = 0;
+  // Per-pair state kept while the pair is in range (zeroed when it leaves).
+  // `antisymmetric`: the value changes sign when i and j swap (a tangential
+  // spring does, a bridge volume does not); the kernel applies it on re-sorts.
+  virtual PairHistoryId pair_history(const char* name, int width, bool antisymmetric) = 0;
+  virtual PairHistoryId wall_history(const char* name, int width) = 0;
+  // A material property (in every material used by particles or walls) the
+  // plugin reads, e.g. "youngs_modulus". A config that lacks it is refused.
+  virtual void material_property(const char* name, const char* unit) = 0;
+  // A scalar the plugin reports at output times, as a column of timeseries.csv.
+  virtual ObservableId observable(const char* name, const char* unit) = 0;
+
+ protected:
+  ~Declarations() = default;
+};
+
+struct SpeciesInfo {
+  const char* name;
+  std::int32_t material;
+  double density;
+  double min_radius;
+  double max_radius;
+};
+
+struct GasSample {
+  Vec3 velocity;       // m/s
+  Vec3 pressure_gradient;  // Pa/m
+  double density;      // kg/m^3
+  double viscosity;    // Pa s
+};
+
+class Plugin;
+
+// Read-only facts about the run, available from setup() on.
+class GRANULA_VISIBLE SetupContext {
+ public:
+  virtual double dt() const = 0;
+  virtual int material_count() const = 0;
+  virtual const char* material_name(int material) const = 0;
+  // Throws std::runtime_error naming the material if it lacks the property.
+  virtual double material_property(int material, const char* name) const = 0;
+  virtual int species_count() const = 0;
+  virtual SpeciesInfo species(int s) const = 0;
+  virtual ParticleView particles() const = 0;
+  virtual WallElementView wall_elements() const = 0;
+  // Another plugin instance of the pipeline by its name, or nullptr.
+  virtual Plugin* find_plugin(const char* name) const = 0;
+  virtual const char* output_dir() const = 0;
+  // The largest impact speed the user expects (for Hertz contact-time checks).
+  virtual double expected_impact_speed() const = 0;
+
+ protected:
+  ~SetupContext() = default;
+};
+
+// Time-step limits a plugin imposes, collected once at start.
+class GRANULA_VISIBLE TimeStepReport {
+ public:
+  // dt_critical: the largest stable step for this plugin's model; what: why.
+  virtual void limit(double dt_critical, const char* what) = 0;
+  // A time scale that dt should resolve (e.g. a contact duration); only reported.
+  virtual void time_scale(double seconds, const char* what) = 0;
+
+ protected:
+  ~TimeStepReport() = default;
+};
+
+// A particle a source wants to insert; radius <= 0 takes the species' radius.
+struct NewParticle {
+  std::int32_t species = 0;
+  Vec3 position;
+  Vec3 velocity;
+  Vec3 angular_velocity;
+  double radius = 0.0;
+};
+
+// Insertions and deletions, applied by the kernel after the stage returns.
+class GRANULA_VISIBLE ParticleEditor {
+ public:
+  // Returns a ticket for set_scalar on the same call.
+  virtual std::int64_t insert(const NewParticle& particle) = 0;
+  virtual void set_scalar(std::int64_t ticket, ParticleScalarId field, double value) = 0;
+  virtual void remove(std::size_t index) = 0;
+
+ protected:
+  ~ParticleEditor() = default;
+};
+
+// Scalars reported at output times (see Declarations::observable).
+class GRANULA_VISIBLE ObservableSink {
+ public:
+  virtual void set(ObservableId id, double value) = 0;
+
+ protected:
+  ~ObservableSink() = default;
+};
+
+// What a writer sees at an output time.
+struct OutputContext {
+  std::uint64_t step = 0;
+  double time = 0.0;
+  std::int32_t frame = 0;  // 0, 1, 2, ... per writer
+  bool final = false;      // the last call of the run
+  const char* output_dir = nullptr;
+  ParticleView particles;
+  const char* const* particle_scalar_names = nullptr;  // by ParticleScalarId::index
+  std::int32_t n_particle_scalars = 0;
+  const char* const* particle_vec3_names = nullptr;
+  std::int32_t n_particle_vec3 = 0;
+  WallElementView wall_elements;
+  const char* const* wall_scalar_names = nullptr;
+  std::int32_t n_wall_scalars = 0;
+  const WallSurfaceView* walls = nullptr;
+  std::int32_t n_walls = 0;
+  const char* const* observable_names = nullptr;
+  const double* observable_values = nullptr;
+  std::int32_t n_observables = 0;
+};
+
+class GRANULA_VISIBLE Plugin {
+ public:
+  virtual ~Plugin() = default;
+
+  virtual void declare(Declarations& /*d*/) {}
+  virtual void setup(const SetupContext& /*ctx*/) {}
+  virtual void report_time_step(const SetupContext& /*ctx*/, TimeStepReport& /*report*/) const {}
+
+  // Largest gap (m, beyond contact) at which this plugin's forces act right now.
+  // Asked once per step; the kernel sizes the neighbour cutoff from it.
+  virtual double interaction_range() const { return 0.0; }
+
+  // Role kRoleSource: before the step.
+  virtual void sources(const StepContext& /*ctx*/, ParticleEditor& /*editor*/) {}
+  // Role kRolePairForce / kRoleWallForce / kRoleBodyForce.
+  virtual void pair_forces(const StepContext& /*ctx*/, PairBatch& /*pairs*/) {}
+  virtual void wall_forces(const StepContext& /*ctx*/, WallBatch& /*contacts*/) {}
+  virtual void body_forces(const StepContext& /*ctx*/) {}
+  // Role kRoleGasField: sample the gas at n positions.
+  virtual void sample_gas(const Vec3* /*positions*/, std::size_t /*n*/, GasSample* /*out*/) const {}
+  // Role kRoleProcess: after the forces (batches read-only) and after integration.
+  virtual void after_forces(const StepContext& /*ctx*/, const PairBatch& /*pairs*/,
+                            const WallBatch& /*walls*/, ParticleEditor& /*editor*/) {}
+  virtual void after_integration(const StepContext& /*ctx*/, ParticleEditor& /*editor*/) {}
+  // Any role: report observables at output times.
+  virtual void observe(const StepContext& /*ctx*/, ObservableSink& /*sink*/) {}
+  // Role kRoleWriter.
+  virtual void write(const OutputContext& /*out*/) {}
+  virtual void finish(const OutputContext& /*out*/) {}
+};
+
+inline constexpr double kNoLimit = std::numeric_limits<double>::infinity();
+
+}  // namespace granula
