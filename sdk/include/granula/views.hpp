@@ -123,7 +123,7 @@ struct WallSurfaceView {
 // Everything a force or process stage may read besides its batch.
 struct StepContext {
   std::uint64_t step = 0;
-  double time = 0.0;  // time at the start of the step
+  double time = 0.0;  // time of the current positions (forces are evaluated at it)
   double dt = 0.0;
   int threads = 1;
   ParticleView particles;

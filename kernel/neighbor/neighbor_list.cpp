@@ -1,0 +1,192 @@
+// SPDX-License-Identifier: MIT
+#include "neighbor/neighbor_list.hpp"
+
+#include <omp.h>
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+#include <tuple>
+
+namespace granula::kernel {
+
+namespace {
+// Enough cells to keep the grid's memory bounded for a huge, sparse domain.
+constexpr double kMaxCellsPerParticle = 8.0;
+constexpr double kMinCells = 1024.0;
+}  // namespace
+
+void NeighborList::configure(const Vec3& lo, const Vec3& hi, double skin) {
+  lo_ = lo;
+  hi_ = hi;
+  skin_ = skin;
+}
+
+bool NeighborList::needs_rebuild(const Vec3* x, std::size_t n, double range) const {
+  if (built_range_ < 0.0 || range > built_range_ || reference_.size() != n) return true;
+  const double limit2 = 0.25 * skin_ * skin_;
+  bool moved = false;
+#pragma omp parallel for schedule(static) reduction(|| : moved)
+  for (std::size_t i = 0; i < n; ++i) moved = moved || norm2(x[i] - reference_[i]) > limit2;
+  return moved;
+}
+
+void NeighborList::bin(const Vec3* x, std::size_t n, double cell) {
+  const Vec3 extent = hi_ - lo_;
+  const double volume = std::max(extent.x * extent.y * extent.z, 1e-300);
+  const double max_cells = std::max(kMinCells, kMaxCellsPerParticle * static_cast<double>(n));
+  // Grow the cell until the grid is small enough.
+  while (volume / (cell * cell * cell) > max_cells) cell *= 1.25;
+  cell_ = cell;
+  nx_ = std::max(1, static_cast<int>(std::floor(extent.x / cell)));
+  ny_ = std::max(1, static_cast<int>(std::floor(extent.y / cell)));
+  nz_ = std::max(1, static_cast<int>(std::floor(extent.z / cell)));
+  const double sx = nx_ / extent.x, sy = ny_ / extent.y, sz = nz_ / extent.z;
+  const std::size_t ncell = static_cast<std::size_t>(nx_) * ny_ * nz_;
+  cell_of_.resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const int cx = std::clamp(static_cast<int>((x[i].x - lo_.x) * sx), 0, nx_ - 1);
+    const int cy = std::clamp(static_cast<int>((x[i].y - lo_.y) * sy), 0, ny_ - 1);
+    const int cz = std::clamp(static_cast<int>((x[i].z - lo_.z) * sz), 0, nz_ - 1);
+    cell_of_[i] = (cz * ny_ + cy) * nx_ + cx;
+  }
+  cell_start_.assign(ncell + 1, 0);
+  for (std::size_t i = 0; i < n; ++i) ++cell_start_[static_cast<std::size_t>(cell_of_[i]) + 1];
+  std::partial_sum(cell_start_.begin(), cell_start_.end(), cell_start_.begin());
+  cell_items_.resize(n);
+  std::vector<std::int32_t> fill(cell_start_.begin(), cell_start_.end() - 1);
+  for (std::size_t i = 0; i < n; ++i) cell_items_[static_cast<std::size_t>(fill[cell_of_[i]]++)] = static_cast<std::int32_t>(i);
+}
+
+void NeighborList::build(const Vec3* x, const double* r, std::size_t n, double range, int threads) {
+  // Keep the old list (in the current index space) to carry history over.
+  if (prev_identity_) {
+    prev_offsets_.swap(offsets_);
+    prev_neighbors_.swap(neighbors_);
+  }
+  double rmax = 0.0;
+  for (std::size_t i = 0; i < n; ++i) rmax = std::max(rmax, r[i]);
+  const double pad = range + skin_;
+  bin(x, n, std::max(2.0 * rmax + pad, 1e-12));
+
+  threads = std::max(1, threads);
+  thread_rows_.resize(static_cast<std::size_t>(threads));
+  row_count_.assign(n, 0);
+#pragma omp parallel num_threads(threads)
+  {
+    const int t = omp_get_thread_num();
+    const int nt = omp_get_num_threads();
+    auto& out = thread_rows_[static_cast<std::size_t>(t)];
+    out.clear();
+    const std::size_t i0 = n * static_cast<std::size_t>(t) / static_cast<std::size_t>(nt);
+    const std::size_t i1 = n * static_cast<std::size_t>(t + 1) / static_cast<std::size_t>(nt);
+    for (std::size_t i = i0; i < i1; ++i) {
+      const int c = cell_of_[i];
+      const int cx = c % nx_, cy = (c / nx_) % ny_, cz = c / (nx_ * ny_);
+      const std::size_t row_begin = out.size();
+      for (int dz = -1; dz <= 1; ++dz) {
+        const int z = cz + dz;
+        if (z < 0 || z >= nz_) continue;
+        for (int dy = -1; dy <= 1; ++dy) {
+          const int y = cy + dy;
+          if (y < 0 || y >= ny_) continue;
+          for (int dx = -1; dx <= 1; ++dx) {
+            const int xx = cx + dx;
+            if (xx < 0 || xx >= nx_) continue;
+            const int cc = (z * ny_ + y) * nx_ + xx;
+            for (int k = cell_start_[cc]; k < cell_start_[cc + 1]; ++k) {
+              const std::int32_t j = cell_items_[static_cast<std::size_t>(k)];
+              if (static_cast<std::size_t>(j) <= i) continue;
+              const double cut = r[i] + r[j] + pad;
+              if (norm2(x[j] - x[i]) < cut * cut) out.push_back(j);
+            }
+          }
+        }
+      }
+      std::sort(out.begin() + static_cast<std::ptrdiff_t>(row_begin), out.end());
+      row_count_[i] = static_cast<std::int32_t>(out.size() - row_begin);
+    }
+  }
+  offsets_.resize(n + 1);
+  offsets_[0] = 0;
+  for (std::size_t i = 0; i < n; ++i) offsets_[i + 1] = offsets_[i] + row_count_[i];
+  neighbors_.resize(static_cast<std::size_t>(offsets_[n]));
+  std::size_t pos = 0;
+  for (const auto& rows : thread_rows_) {
+    std::copy(rows.begin(), rows.end(), neighbors_.begin() + static_cast<std::ptrdiff_t>(pos));
+    pos += rows.size();
+  }
+  reference_.assign(x, x + n);
+  built_range_ = range;
+  ++rebuilds_;
+  carry_history();
+}
+
+void NeighborList::carry_history() {
+  const std::size_t n = rows();
+  new_to_old_.assign(neighbors_.size(), -1);
+  swapped_.assign(prev_identity_ ? 0 : neighbors_.size(), 0);
+  const std::size_t prev_rows = prev_offsets_.empty() ? 0 : prev_offsets_.size() - 1;
+  const std::size_t common = std::min(n, prev_rows);
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < common; ++i) {
+    std::int32_t a = offsets_[i], ae = offsets_[i + 1];
+    std::int32_t b = prev_offsets_[i], be = prev_offsets_[i + 1];
+    while (a < ae && b < be) {
+      const std::int32_t ja = neighbors_[static_cast<std::size_t>(a)], jb = prev_neighbors_[static_cast<std::size_t>(b)];
+      if (ja < jb) {
+        ++a;
+      } else if (jb < ja) {
+        ++b;
+      } else {
+        new_to_old_[static_cast<std::size_t>(a)] = prev_identity_ ? b : prev_slot_[static_cast<std::size_t>(b)];
+        if (!prev_identity_) swapped_[static_cast<std::size_t>(a)] = prev_swapped_[static_cast<std::size_t>(b)];
+        ++a;
+        ++b;
+      }
+    }
+  }
+  history_.remap(new_to_old_, swapped_);
+  prev_identity_ = true;
+}
+
+void NeighborList::remap_particles(const std::vector<std::int32_t>& old_to_new) {
+  // Express the current list in the new index space, keeping only pairs whose
+  // history is live, then sort it into rows for the merge in the next build.
+  struct Entry { std::int32_t i, j, slot; std::uint8_t swapped; };
+  std::vector<Entry> entries;
+  const std::uint8_t* active = history_.active();
+  const std::size_t n_old = rows();
+  std::int32_t new_n = 0;
+  for (std::int32_t m : old_to_new) new_n = std::max(new_n, m + 1);
+  if (!history_.empty()) {
+    for (std::size_t i = 0; i < n_old; ++i) {
+      const std::int32_t ni = old_to_new[i];
+      if (ni < 0) continue;
+      for (std::int32_t k = offsets_[i]; k < offsets_[i + 1]; ++k) {
+        if (!active[k]) continue;
+        const std::int32_t nj = old_to_new[static_cast<std::size_t>(neighbors_[static_cast<std::size_t>(k)])];
+        if (nj < 0) continue;
+        if (ni < nj) entries.push_back({ni, nj, k, 0});
+        else entries.push_back({nj, ni, k, 1});
+      }
+    }
+  }
+  std::sort(entries.begin(), entries.end(),
+            [](const Entry& a, const Entry& b) { return std::tie(a.i, a.j) < std::tie(b.i, b.j); });
+  prev_offsets_.assign(static_cast<std::size_t>(new_n) + 1, 0);
+  prev_neighbors_.resize(entries.size());
+  prev_slot_.resize(entries.size());
+  prev_swapped_.resize(entries.size());
+  for (std::size_t k = 0; k < entries.size(); ++k) {
+    ++prev_offsets_[static_cast<std::size_t>(entries[k].i) + 1];
+    prev_neighbors_[k] = entries[k].j;
+    prev_slot_[k] = entries[k].slot;
+    prev_swapped_[k] = entries[k].swapped;
+  }
+  std::partial_sum(prev_offsets_.begin(), prev_offsets_.end(), prev_offsets_.begin());
+  prev_identity_ = false;
+  built_range_ = -1.0;  // forces the rebuild
+}
+
+}  // namespace granula::kernel

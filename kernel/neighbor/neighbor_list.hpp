@@ -1,0 +1,74 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+// Verlet neighbour list over a linked-cell grid: a half list in CSR form
+// (row i holds the j > i whose centres are closer than r_i + r_j + range + skin,
+// sorted ascending). Each entry is a history slot; on a rebuild the history of
+// pairs present in both lists is carried over by merging the sorted rows, so the
+// step loop never searches for a pair's history.
+#include <cstdint>
+#include <vector>
+
+#include "core/history_store.hpp"
+#include "granula/vec3.hpp"
+
+namespace granula::kernel {
+
+class NeighborList {
+ public:
+  // The grid covers [lo, hi]; particles outside are clamped into edge cells
+  // (the kernel removes particles that leave the domain).
+  void configure(const Vec3& lo, const Vec3& hi, double skin);
+
+  // True when a particle moved more than skin/2 since the last build, or the
+  // interaction range grew beyond the one the list was built for.
+  bool needs_rebuild(const Vec3* x, std::size_t n, double range) const;
+
+  // Rebuilds the list; history of surviving pairs is carried over.
+  void build(const Vec3* x, const double* r, std::size_t n, double range, int threads);
+
+  // The store was re-ordered or particles were deleted (old_to_new[i] = new
+  // index or -1). Must be followed by build(); history follows the particles.
+  void remap_particles(const std::vector<std::int32_t>& old_to_new);
+
+  // Particle order by grid cell (new_to_old), from the last build's binning:
+  // re-sorting the store in this order puts neighbours close in memory.
+  const std::vector<std::int32_t>& cell_order() const { return cell_items_; }
+
+  std::size_t rows() const { return offsets_.empty() ? 0 : offsets_.size() - 1; }
+  const std::vector<std::int32_t>& offsets() const { return offsets_; }
+  const std::vector<std::int32_t>& neighbors() const { return neighbors_; }
+  std::size_t size() const { return neighbors_.size(); }
+  HistoryStore& history() { return history_; }
+  double built_range() const { return built_range_; }
+  double skin() const { return skin_; }
+  std::uint64_t rebuild_count() const { return rebuilds_; }
+  double cell_size() const { return cell_; }
+
+ private:
+  void bin(const Vec3* x, std::size_t n, double cell);
+  void carry_history();
+
+  Vec3 lo_, hi_;
+  double skin_ = 0.0;
+  double cell_ = 0.0;
+  int nx_ = 1, ny_ = 1, nz_ = 1;
+  std::vector<std::int32_t> cell_of_, cell_start_, cell_items_;
+
+  std::vector<std::int32_t> offsets_, neighbors_;
+  std::vector<Vec3> reference_;
+  double built_range_ = -1.0;
+  std::uint64_t rebuilds_ = 0;
+
+  // The previous list in the current index space, for carrying history.
+  std::vector<std::int32_t> prev_offsets_, prev_neighbors_, prev_slot_;
+  std::vector<std::uint8_t> prev_swapped_;
+  bool prev_identity_ = true;  // prev_slot_[k] == k and nothing swapped
+
+  std::vector<std::vector<std::int32_t>> thread_rows_;
+  std::vector<std::int32_t> row_count_;
+  std::vector<std::int32_t> new_to_old_;
+  std::vector<std::uint8_t> swapped_;
+  HistoryStore history_;
+};
+
+}  // namespace granula::kernel

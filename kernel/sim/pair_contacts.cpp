@@ -1,0 +1,188 @@
+// SPDX-License-Identifier: MIT
+#include "sim/pair_contacts.hpp"
+
+#include <omp.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+
+namespace granula::kernel {
+
+void PairContacts::build(NeighborList& list, const ParticleView& p, double range, double time, int threads,
+                         std::vector<EndedContact>& ended) {
+  threads = std::max(1, threads);
+  threads_.resize(static_cast<std::size_t>(threads));
+  row_begin_.assign(static_cast<std::size_t>(threads) + 1, 0);
+  pair_begin_.assign(static_cast<std::size_t>(threads) + 1, 0);
+  ids_ = p.id;
+  const std::size_t n = list.rows();
+  const auto& off = list.offsets();
+  const auto& nb = list.neighbors();
+  HistoryStore& hist = list.history();
+  std::uint8_t* active = hist.active();
+  HistoryArrays arrays = hist.arrays();
+  const PairHistoryId record = record_;
+  const Vec3* x = p.position;
+  const Vec3* v = p.velocity;
+  const Vec3* w = p.angular_velocity;
+  const double* r = p.radius;
+
+#pragma omp parallel num_threads(threads)
+  {
+    const int t = omp_get_thread_num();
+    ThreadBuffer& b = threads_[static_cast<std::size_t>(t)];
+    b.i.clear(); b.j.clear(); b.slot.clear(); b.n.clear(); b.vrel.clear(); b.gap.clear(); b.ended.clear();
+    const std::size_t i0 = n * static_cast<std::size_t>(t) / static_cast<std::size_t>(threads);
+    const std::size_t i1 = n * static_cast<std::size_t>(t + 1) / static_cast<std::size_t>(threads);
+    row_begin_[static_cast<std::size_t>(t)] = i0;
+    for (std::size_t i = i0; i < i1; ++i) {
+      const Vec3 xi = x[i];
+      const double ri = r[i];
+      for (std::int32_t k = off[i]; k < off[i + 1]; ++k) {
+        const std::int32_t j = nb[static_cast<std::size_t>(k)];
+        const Vec3 d = x[j] - xi;
+        const double reach = ri + r[j] + range;
+        const double dist2 = norm2(d);
+        if (dist2 >= reach * reach) {
+          if (active[k]) {
+            if (record.valid()) {
+              EndedContact e;
+              if (track_contact(arrays.slot(record, k), false, time, e)) {
+                e.i = p.id[i];
+                e.j = static_cast<std::int64_t>(p.id[j]);
+                b.ended.push_back(e);
+              }
+            }
+            hist.clear_slot(k);
+            active[k] = 0;
+          }
+          continue;
+        }
+        active[k] = 1;
+        const double dist = std::sqrt(dist2);
+        const Vec3 nrm = dist > 0.0 ? d / dist : Vec3{0.0, 0.0, 1.0};
+        const double gap = dist - ri - r[j];
+        const double ci = ri + 0.5 * gap, cj = r[j] + 0.5 * gap;
+        const Vec3 vrel = v[i] - v[j] + cross(w[i], ci * nrm) + cross(w[j], cj * nrm);
+        b.i.push_back(static_cast<std::int32_t>(i));
+        b.j.push_back(j);
+        b.slot.push_back(k);
+        b.n.push_back(nrm);
+        b.gap.push_back(gap);
+        b.vrel.push_back(vrel);
+        if (record.valid()) {
+          EndedContact e;
+          if (track_contact(arrays.slot(record, k), gap < 0.0, time, e)) {
+            e.i = p.id[i];
+            e.j = static_cast<std::int64_t>(p.id[j]);
+            b.ended.push_back(e);
+          }
+        }
+      }
+    }
+  }
+  row_begin_[static_cast<std::size_t>(threads)] = n;
+  std::size_t total = 0;
+  for (int t = 0; t < threads; ++t) {
+    pair_begin_[static_cast<std::size_t>(t)] = total;
+    total += threads_[static_cast<std::size_t>(t)].i.size();
+  }
+  pair_begin_[static_cast<std::size_t>(threads)] = total;
+  i_.resize(total); j_.resize(total); slot_.resize(total); n_.resize(total); vrel_.resize(total); gap_.resize(total);
+  f_.resize(total); ti_.resize(total); tj_.resize(total);
+#pragma omp parallel for num_threads(threads) schedule(static, 1)
+  for (int t = 0; t < threads; ++t) {
+    const ThreadBuffer& b = threads_[static_cast<std::size_t>(t)];
+    const std::size_t o = pair_begin_[static_cast<std::size_t>(t)];
+    std::copy(b.i.begin(), b.i.end(), i_.begin() + static_cast<std::ptrdiff_t>(o));
+    std::copy(b.j.begin(), b.j.end(), j_.begin() + static_cast<std::ptrdiff_t>(o));
+    std::copy(b.slot.begin(), b.slot.end(), slot_.begin() + static_cast<std::ptrdiff_t>(o));
+    std::copy(b.n.begin(), b.n.end(), n_.begin() + static_cast<std::ptrdiff_t>(o));
+    std::copy(b.vrel.begin(), b.vrel.end(), vrel_.begin() + static_cast<std::ptrdiff_t>(o));
+    std::copy(b.gap.begin(), b.gap.end(), gap_.begin() + static_cast<std::ptrdiff_t>(o));
+  }
+  for (const auto& b : threads_) ended.insert(ended.end(), b.ended.begin(), b.ended.end());
+}
+
+PairBatch PairContacts::batch(NeighborList& list) {
+  const std::size_t m = i_.size();
+  std::memset(static_cast<void*>(f_.data()), 0, m * sizeof(Vec3));
+  std::memset(static_cast<void*>(ti_.data()), 0, m * sizeof(Vec3));
+  std::memset(static_cast<void*>(tj_.data()), 0, m * sizeof(Vec3));
+  PairBatch b;
+  b.size = m;
+  b.i = i_.data();
+  b.j = j_.data();
+  b.slot = slot_.data();
+  b.normal = n_.data();
+  b.gap = gap_.data();
+  b.v_rel = vrel_.data();
+  b.force = f_.data();
+  b.torque_i = ti_.data();
+  b.torque_j = tj_.data();
+  b.history = list.history().arrays();
+  return b;
+}
+
+void PairContacts::scatter(Vec3* force, Vec3* torque, std::size_t /*n_particles*/) {
+  const int threads = static_cast<int>(threads_.size());
+  // Each thread owns the particle rows it built: the i side and any j inside
+  // its own rows are added directly; j outside them are deferred and added by
+  // the owning thread after a barrier, in thread order, so the sum's order is
+  // fixed for a given thread count.
+#pragma omp parallel num_threads(threads)
+  {
+    const int t = omp_get_thread_num();
+    ThreadBuffer& b = threads_[static_cast<std::size_t>(t)];
+    b.deferred_j.clear(); b.deferred_f.clear(); b.deferred_t.clear();
+    const std::int32_t lo = static_cast<std::int32_t>(row_begin_[static_cast<std::size_t>(t)]);
+    const std::int32_t hi = static_cast<std::int32_t>(row_begin_[static_cast<std::size_t>(t) + 1]);
+    for (std::size_t k = pair_begin_[static_cast<std::size_t>(t)]; k < pair_begin_[static_cast<std::size_t>(t) + 1]; ++k) {
+      const std::int32_t i = i_[k], j = j_[k];
+      force[i] += f_[k];
+      torque[i] += ti_[k];
+      if (j >= lo && j < hi) {
+        force[j] -= f_[k];
+        torque[j] += tj_[k];
+      } else {
+        b.deferred_j.push_back(j);
+        b.deferred_f.push_back(-f_[k]);
+        b.deferred_t.push_back(tj_[k]);
+      }
+    }
+#pragma omp barrier
+    for (int s = 0; s < threads; ++s) {
+      const ThreadBuffer& d = threads_[static_cast<std::size_t>(s)];
+      for (std::size_t q = 0; q < d.deferred_j.size(); ++q) {
+        const std::int32_t j = d.deferred_j[q];
+        if (j >= lo && j < hi) {
+          force[j] += d.deferred_f[q];
+          torque[j] += d.deferred_t[q];
+        }
+      }
+    }
+  }
+}
+
+void PairContacts::update_records(NeighborList& list) {
+  if (!record_.valid()) return;
+  HistoryArrays arrays = list.history().arrays();
+  const std::size_t m = i_.size();
+  for (std::size_t k = 0; k < m; ++k) {
+    if (gap_[k] >= 0.0) continue;
+    update_contact_maxima(arrays.slot(record_, slot_[k]), -gap_[k], -dot(f_[k], n_[k]));
+  }
+}
+
+PairContacts::Totals PairContacts::totals() const {
+  Totals t;
+  for (std::size_t k = 0; k < i_.size(); ++k) {
+    if (gap_[k] >= 0.0) continue;
+    ++t.contacts;
+    t.force_sum += norm(f_[k]);
+  }
+  return t;
+}
+
+}  // namespace granula::kernel

@@ -1,0 +1,60 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+// The per-step particle-particle batch: pairs of the neighbour list within the
+// interaction range, with their geometry computed once (normal, gap, relative
+// velocity at the contact point) and shared by every pair-force plugin; and the
+// deterministic scatter of the plugins' per-pair forces onto the particles.
+#include <cstdint>
+#include <vector>
+
+#include "granula/views.hpp"
+#include "neighbor/neighbor_list.hpp"
+#include "sim/contact_log.hpp"
+
+namespace granula::kernel {
+
+class PairContacts {
+ public:
+  // record: the kernel's contact_record history field (invalid: no contact log).
+  void set_contact_record(PairHistoryId record) { record_ = record; }
+
+  // Builds the batch from the list for pairs with gap < range. Slots of pairs
+  // that left the range are zeroed; ended contacts are appended to `ended`.
+  void build(NeighborList& list, const ParticleView& p, double range, double time, int threads,
+             std::vector<EndedContact>& ended);
+
+  // Outputs zeroed, history pointers current.
+  PairBatch batch(NeighborList& list);
+  std::size_t size() const { return i_.size(); }
+
+  // Adds the batch's forces and torques onto the particles (deterministic for a
+  // given thread count: the same partition as the build).
+  void scatter(Vec3* force, Vec3* torque, std::size_t n_particles);
+
+  // After forces: contact-log maxima and totals for the time series.
+  void update_records(NeighborList& list);
+  struct Totals { std::size_t contacts = 0; double force_sum = 0.0; };
+  Totals totals() const;
+
+  // The batch's force outputs (force on i per pair), for per-plugin shares.
+  const std::vector<Vec3>& forces() const { return f_; }
+
+ private:
+  struct ThreadBuffer {
+    std::vector<std::int32_t> i, j, slot;
+    std::vector<Vec3> n, vrel;
+    std::vector<double> gap;
+    std::vector<EndedContact> ended;
+    std::vector<std::int32_t> deferred_j;
+    std::vector<Vec3> deferred_f, deferred_t;
+  };
+  std::vector<ThreadBuffer> threads_;
+  std::vector<std::size_t> row_begin_, pair_begin_;
+  std::vector<std::int32_t> i_, j_, slot_;
+  std::vector<Vec3> n_, vrel_, f_, ti_, tj_;
+  std::vector<double> gap_;
+  PairHistoryId record_;
+  const std::uint64_t* ids_ = nullptr;
+};
+
+}  // namespace granula::kernel

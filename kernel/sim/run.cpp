@@ -1,0 +1,143 @@
+// SPDX-License-Identifier: MIT
+// run_simulation: scene, output folder, time loop, progress, run record.
+#include "sim/run.hpp"
+
+#include <omp.h>
+
+#include <chrono>
+#include <cmath>
+
+#include <fmt/format.h>
+#include <spdlog/spdlog.h>
+
+#include "io/run_output.hpp"
+#include "plugin_host/plugin_registry.hpp"
+#include "sim/scene_builder.hpp"
+
+namespace granula::kernel {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+std::string format_duration(double s) {
+  if (!std::isfinite(s) || s < 0) return "--:--:--";
+  const auto total = static_cast<long long>(s + 0.5);
+  return fmt::format("{:02d}:{:02d}:{:02d}", total / 3600, (total / 60) % 60, total % 60);
+}
+
+nlohmann::json make_summary(Simulation& sim, double wall, double timed_wall, std::uint64_t timed_particle_steps,
+                            std::uint64_t warmup, int threads, std::size_t n_initial) {
+  nlohmann::json s;
+  s["status"] = "completed";
+  s["steps"] = sim.step_index();
+  s["simulated_time"] = sim.time();
+  s["wall_time_s"] = wall;
+  s["threads"] = threads;
+  s["n_particles"] = sim.store().size();
+  s["n_particles_initial"] = n_initial;
+  s["particles_lost"] = sim.particles_lost();
+  s["warmup_steps"] = warmup;
+  s["timed_steps"] = sim.step_index() > warmup ? sim.step_index() - warmup : 0;
+  s["timed_wall_time_s"] = timed_wall;
+  s["particle_steps_per_s"] = timed_wall > 0 ? static_cast<double>(timed_particle_steps) / timed_wall : 0.0;
+  s["neighbor_rebuilds"] = sim.neighbors().rebuild_count();
+  s["wall_candidate_rebuilds"] = sim.walls().rebuild_count();
+  const auto& st = sim.stage_times();
+  s["stages_s"] = {{"sources", st.sources},       {"integration", st.integration},     {"neighbor", st.neighbor},
+                   {"pair_geometry", st.pair_geometry}, {"wall_contacts", st.wall_contacts}, {"scatter", st.scatter},
+                   {"processes", st.processes},   {"output", st.output}};
+  double force_total = 0.0;
+  for (const auto& slot : sim.plugins()) force_total += slot.force_sum;
+  nlohmann::json plugins = nlohmann::json::object();
+  for (const auto& slot : sim.plugins()) {
+    plugins[slot.name()] = {{"id", slot.instance->library().id()},
+                            {"version", slot.instance->library().descriptor().version},
+                            {"wall_time_s", slot.seconds},
+                            {"wall_time_share", wall > 0 ? slot.seconds / wall : 0.0},
+                            {"force_share", force_total > 0 ? slot.force_sum / force_total : 0.0}};
+  }
+  s["plugins"] = plugins;
+  nlohmann::json ts = nlohmann::json::array();
+  for (const auto& f : sim.time_step_findings())
+    ts.push_back({{"source", f.source}, {"what", f.what}, {f.is_limit ? "dt_limit_s" : "time_scale_s", f.dt_limit}});
+  s["time_step"] = ts;
+  return s;
+}
+
+}  // namespace
+
+int run_simulation(const LoadedConfig& config, const RunOptions& options, PluginRegistry& registry) {
+  const int threads = options.threads > 0 ? options.threads
+                      : config.doc.at("run").at("threads").get<int>() > 0 ? config.doc.at("run").at("threads").get<int>()
+                                                                          : omp_get_num_procs();
+  omp_set_num_threads(threads);
+  const std::filesystem::path out_dir =
+      options.out_dir.empty() ? config.base_dir / config.doc.at("output").at("dir").get<std::string>() : options.out_dir;
+  const std::uint64_t warmup = config.doc.at("run").at("warmup_steps").get<std::uint64_t>();
+
+  SceneOptions scene;
+  scene.threads = threads;
+  scene.progress = options.progress;
+  scene.output_dir = out_dir.string();
+  const auto build_start = Clock::now();
+  std::unique_ptr<Simulation> sim = build_scene(config, registry, scene);
+  const std::size_t n_initial = sim->store().size();
+  spdlog::info("scene ready: {} particles, {} walls ({} elements), {} plugins, {} threads, set up in {:.2f} s", n_initial,
+               sim->walls().wall_count(), sim->walls().element_count(), sim->plugins().size(), threads,
+               std::chrono::duration<double>(Clock::now() - build_start).count());
+
+  // Everything is validated and built: only now does the output folder appear.
+  RunOutput out(out_dir, config.doc, sim->settings().contact_log);
+  const SimulationSettings& s = sim->settings();
+  out.write_timeseries_header(sim->observe().names);
+  out.write_timeseries_row(sim->step_index(), sim->time(), sim->observe().values);
+  std::int32_t frame = 0;
+  sim->write_outputs(frame++, false);
+
+  const auto start = Clock::now();
+  auto last_progress = start;
+  Clock::time_point timed_start = start;
+  std::uint64_t timed_ps_start = 0;
+  if (warmup == 0) timed_start = start;
+  std::uint64_t next_output_step = s.output_interval > 0 ? static_cast<std::uint64_t>(std::llround(s.output_interval / s.dt)) : s.steps;
+  const std::uint64_t output_every = std::max<std::uint64_t>(1, next_output_step);
+  while (sim->step_index() < s.steps) {
+    sim->step();
+    const std::uint64_t k = sim->step_index();
+    if (k == warmup) {
+      timed_start = Clock::now();
+      timed_ps_start = sim->particle_steps();
+    }
+    if (k % output_every == 0 || k == s.steps) {
+      out.write_timeseries_row(k, sim->time(), sim->observe().values);
+      out.write_contacts(sim->take_ended_contacts());
+      if (k % output_every == 0) sim->write_outputs(frame++, false);
+      out.flush();
+    }
+    if (s.progress && s.progress_interval_s > 0) {
+      const auto now = Clock::now();
+      if (std::chrono::duration<double>(now - last_progress).count() >= s.progress_interval_s) {
+        last_progress = now;
+        const double elapsed = std::chrono::duration<double>(now - start).count();
+        const double rate = static_cast<double>(k) / elapsed;
+        spdlog::info("step {}/{} ({:.1f}%)  t = {:.6g} s  {:.4g} steps/s  {:.3g} M particle-steps/s  left {}", k, s.steps,
+                     100.0 * static_cast<double>(k) / static_cast<double>(s.steps), sim->time(), rate,
+                     static_cast<double>(sim->particle_steps()) / elapsed / 1e6,
+                     format_duration(static_cast<double>(s.steps - k) / rate));
+      }
+    }
+  }
+  const auto end = Clock::now();
+  const double wall = std::chrono::duration<double>(end - start).count();
+  const double timed_wall = std::chrono::duration<double>(end - timed_start).count();
+  sim->write_outputs(frame, true);
+  out.write_contacts(sim->take_ended_contacts());
+  out.write_particles_final(*sim);
+  out.write_summary(make_summary(*sim, wall, timed_wall, sim->particle_steps() - timed_ps_start, warmup, threads, n_initial));
+  spdlog::info("done: {} steps, {:.6g} s simulated in {:.2f} s wall; output in {}", sim->step_index(), sim->time(), wall,
+               out_dir.string());
+  return 0;
+}
+
+}  // namespace granula::kernel

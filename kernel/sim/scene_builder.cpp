@@ -1,0 +1,235 @@
+// SPDX-License-Identifier: MIT
+#include "sim/scene_builder.hpp"
+
+#include <cmath>
+
+#include <fmt/format.h>
+
+#include "generate/particle_files.hpp"
+#include "generate/region_fill.hpp"
+#include "plugin_host/plugin_registry.hpp"
+#include "sim/run.hpp"
+#include "walls/stl_reader.hpp"
+
+namespace granula::kernel {
+
+namespace {
+
+using nlohmann::json;
+
+Vec3 vec3(const json& a) { return Vec3{a.at(0).get<double>(), a.at(1).get<double>(), a.at(2).get<double>()}; }
+
+std::string where(const LoadedConfig& c, const std::string& pointer) { return fmt::format("{}: {}", c.source_name, pointer); }
+
+SimulationSettings read_settings(const LoadedConfig& config, const SceneOptions& options) {
+  const json& d = config.doc;
+  SimulationSettings s;
+  const json& time = d.at("time");
+  s.dt = time.at("dt").get<double>();
+  if (time.contains("steps")) {
+    s.steps = time.at("steps").get<std::uint64_t>();
+  } else {
+    const double duration = time.at("duration").get<double>();
+    s.steps = static_cast<std::uint64_t>(std::llround(duration / s.dt));
+  }
+  s.expected_impact_speed = time.at("expected_impact_speed").get<double>();
+  s.domain_min = vec3(d.at("domain").at("min"));
+  s.domain_max = vec3(d.at("domain").at("max"));
+  if (!(s.domain_min.x < s.domain_max.x && s.domain_min.y < s.domain_max.y && s.domain_min.z < s.domain_max.z))
+    throw SceneError(where(config, "/domain") + ": max must exceed min in every coordinate");
+  s.skin = d.at("neighbor").at("skin").get<double>();
+  s.sort_every_rebuilds = d.at("neighbor").at("sort_every_rebuilds").get<int>();
+  const json& out = d.at("output");
+  s.output_interval = out.at("interval").get<double>();
+  s.progress_interval_s = out.at("progress_interval_s").get<double>();
+  s.contact_log = out.at("contacts").get<bool>();
+  s.progress = options.progress;
+  s.threads = options.threads;
+  return s;
+}
+
+void add_materials(const LoadedConfig& config, MaterialTable& table) {
+  for (const json& m : config.doc.at("materials")) {
+    Material mat;
+    mat.name = m.at("name").get<std::string>();
+    mat.density = m.at("density").get<double>();
+    for (const char* key : {"youngs_modulus", "poisson_ratio"})
+      if (m.contains(key)) mat.properties[key] = m.at(key).get<double>();
+    if (m.contains("properties"))
+      for (const auto& [k, v] : m.at("properties").items()) mat.properties[k] = v.get<double>();
+    table.materials.push_back(std::move(mat));
+  }
+  const json& species = config.doc.at("species");
+  for (std::size_t s = 0; s < species.size(); ++s) {
+    const json& e = species[s];
+    Species sp;
+    sp.name = e.at("name").get<std::string>();
+    sp.material = table.material_index(e.at("material").get<std::string>());
+    if (e.contains("radius")) {
+      sp.min_radius = sp.max_radius = e.at("radius").get<double>();
+    } else {
+      sp.min_radius = e.at("radius_range").at(0).get<double>();
+      sp.max_radius = e.at("radius_range").at(1).get<double>();
+      if (sp.min_radius > sp.max_radius)
+        throw SceneError(where(config, fmt::format("/species/{}/radius_range", s)) + ": min exceeds max");
+    }
+    table.species.push_back(sp);
+  }
+}
+
+WallMotion read_motion(const json& w) {
+  WallMotion motion;
+  if (!w.contains("motion")) return motion;
+  const json& m = w.at("motion");
+  if (m.contains("rotation")) {
+    const json& r = m.at("rotation");
+    motion.rotating = true;
+    motion.axis_point = vec3(r.at("axis_point"));
+    motion.axis = vec3(r.at("axis"));
+    motion.omega = r.at("rpm").get<double>() * 2.0 * M_PI / 60.0;
+  }
+  if (m.contains("translation")) motion.velocity = vec3(m.at("translation").at("velocity"));
+  return motion;
+}
+
+void add_walls(const LoadedConfig& config, const MaterialTable& table, WallSet& walls) {
+  const json& list = config.doc.at("walls");
+  for (std::size_t k = 0; k < list.size(); ++k) {
+    const json& w = list[k];
+    const std::string ptr = fmt::format("/walls/{}", k);
+    const std::string name = w.at("name").get<std::string>();
+    const std::string type = w.at("type").get<std::string>();
+    const std::int32_t material = table.material_index(w.at("material").get<std::string>());
+    const WallMotion motion = read_motion(w);
+    try {
+      if (type == "plane") {
+        walls.add_plane(name, vec3(w.at("point")), vec3(w.at("normal")), material, motion);
+      } else if (type == "disc") {
+        walls.add_disc(name, vec3(w.at("center")), vec3(w.at("normal")), w.at("radius").get<double>(), material, motion);
+      } else if (type == "cylinder") {
+        walls.add_cylinder(name, vec3(w.at("base")), vec3(w.at("axis")), w.at("radius").get<double>(),
+                           w.at("length").get<double>(), w.at("side").get<std::string>() == "inside", material, motion);
+      } else if (type == "mesh") {
+        const std::filesystem::path file = config.base_dir / w.at("file").get<std::string>();
+        walls.add_mesh(name, read_stl(file, w.at("scale").get<double>()), material, motion);
+      } else {
+        throw SceneError(fmt::format("unknown wall type '{}'", type));
+      }
+    } catch (const SceneError&) {
+      throw;
+    } catch (const std::exception& e) {
+      throw SceneError(where(config, ptr) + ": " + e.what());
+    }
+  }
+}
+
+void add_pipeline(const LoadedConfig& config, PluginRegistry& registry, Simulation& sim) {
+  const json& pipeline = config.doc.at("pipeline");
+  for (std::size_t k = 0; k < pipeline.size(); ++k) {
+    const json& e = pipeline[k];
+    const std::string id = e.at("plugin").get<std::string>();
+    const std::string name = e.contains("name") ? e.at("name").get<std::string>() : id;
+    for (const auto& slot : sim.plugins())
+      if (slot.name() == name)
+        throw SceneError(where(config, fmt::format("/pipeline/{}/name", k)) +
+                         fmt::format(": instance name '{}' is used twice; give one of them a \"name\"", name));
+    auto log = std::make_unique<PluginLog>(name);
+    auto instance = registry.instantiate(id, name, e.at("params").dump(), log->sink());
+    sim.add_plugin(std::move(instance), std::move(log));
+  }
+}
+
+ParticleRecords read_particle_entry(const LoadedConfig& config, std::size_t k, const MaterialTable& table,
+                                    const ParticleRecords& so_far, const std::vector<std::string>& field_names,
+                                    std::uint64_t seed) {
+  const json& e = config.doc.at("particles")[k];
+  const std::string ptr = fmt::format("/particles/{}", k);
+  const std::string type = e.at("type").get<std::string>();
+  std::vector<std::string> species_names;
+  for (const auto& s : table.species) species_names.push_back(s.name);
+  const std::int32_t species = e.contains("species") ? table.species_index(e.at("species").get<std::string>()) : 0;
+  const Species& sp = table.species.at(static_cast<std::size_t>(std::max(species, 0)));
+  if (type == "fill") {
+    FillSpec spec;
+    const json& region = e.at("region");
+    if (region.at("type") == "box") {
+      spec.region = BoxRegion{vec3(region.at("min")), vec3(region.at("max"))};
+    } else {
+      spec.region = CylinderRegion{vec3(region.at("base")), vec3(region.at("axis")), region.at("radius").get<double>(),
+                                   region.at("length").get<double>()};
+    }
+    spec.count = e.at("count").get<std::size_t>();
+    spec.arrangement = e.at("arrangement").get<std::string>() == "lattice" ? Arrangement::kLattice : Arrangement::kRandom;
+    spec.species = species;
+    spec.radius_min = sp.min_radius;
+    spec.radius_max = sp.max_radius;
+    if (e.contains("velocity")) spec.velocity = vec3(e.at("velocity"));
+    spec.seed = e.contains("seed") ? e.at("seed").get<std::uint64_t>() : seed + k;
+    spec.first_id = so_far.next_id();
+    spec.where = where(config, ptr);
+    return fill_region(spec, ExistingSpheres{so_far.position, so_far.radius});
+  }
+  const std::filesystem::path file = config.base_dir / e.at("file").get<std::string>();
+  if (type == "csv") {
+    CsvReadOptions opt;
+    opt.species_names = species_names;
+    opt.default_species = species;
+    opt.default_radius = sp.min_radius == sp.max_radius ? sp.max_radius : 0.0;
+    opt.allowed_fields = field_names;
+    opt.first_id = so_far.next_id();
+    return read_particle_csv(file, opt);
+  }
+  LammpsReadOptions opt;
+  opt.species = species;
+  opt.first_id = so_far.next_id();
+  LammpsData data = read_lammps_data(file, opt);
+  return std::move(data.particles);
+}
+
+void add_particles(const LoadedConfig& config, Simulation& sim) {
+  const MaterialTable& table = sim.materials();
+  ParticleStore& store = sim.store();
+  std::vector<std::string> field_names;
+  for (const auto& f : store.scalar_fields()) field_names.push_back(f.name);
+  const std::uint64_t seed = config.doc.at("run").at("seed").get<std::uint64_t>();
+  ParticleRecords all;
+  const std::size_t entries = config.doc.at("particles").size();
+  for (std::size_t k = 0; k < entries; ++k) {
+    try {
+      all.append(read_particle_entry(config, k, table, all, field_names, seed));
+    } catch (const std::exception& e) {
+      throw SceneError(e.what());
+    }
+  }
+  if (const auto dup = all.find_duplicate_id())
+    throw SceneError(fmt::format("{}: particle id {} appears twice", config.source_name, all.id[*dup]));
+  store.reserve(all.size());
+  for (std::size_t p = 0; p < all.size(); ++p) {
+    const std::int32_t s = all.species[p];
+    const Species& sp = table.species.at(static_cast<std::size_t>(s));
+    const double r = all.radius[p];
+    const double m = table.materials[static_cast<std::size_t>(sp.material)].density * 4.0 / 3.0 * M_PI * r * r * r;
+    store.append(all.id[p], s, sp.material, all.position[p], all.velocity[p], all.angular_velocity[p], r, m, 0.4 * m * r * r);
+  }
+  for (std::size_t f = 0; f < all.field_names.size(); ++f) {
+    const ParticleScalarId id = store.find_scalar(all.field_names[f]);
+    if (!id.valid()) throw SceneError(fmt::format("{}: particle field '{}' is not provided by any plugin", config.source_name, all.field_names[f]));
+    store.scalar(id) = all.field_values[f];
+  }
+}
+
+}  // namespace
+
+std::unique_ptr<Simulation> build_scene(const LoadedConfig& config, PluginRegistry& registry, const SceneOptions& options) {
+  auto sim = std::make_unique<Simulation>(read_settings(config, options));
+  sim->set_output_dir(options.output_dir);
+  add_materials(config, sim->materials());
+  add_walls(config, sim->materials(), sim->walls());
+  add_pipeline(config, registry, *sim);
+  sim->declare_plugins();
+  add_particles(config, *sim);
+  sim->initialize();
+  return sim;
+}
+
+}  // namespace granula::kernel

@@ -1,0 +1,544 @@
+// SPDX-License-Identifier: MIT
+#include "sim/simulation.hpp"
+
+#include <omp.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+
+#include <fmt/format.h>
+
+#include "sim/run.hpp"
+
+namespace granula::kernel {
+
+namespace {
+using Clock = std::chrono::steady_clock;
+double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+}  // namespace
+
+ObservableId ObservableTable::add(const std::string& name, const std::string& unit) {
+  for (std::size_t k = 0; k < names.size(); ++k)
+    if (names[k] == name) return ObservableId{static_cast<std::int32_t>(k)};
+  names.push_back(name);
+  units.push_back(unit);
+  values.push_back(0.0);
+  return ObservableId{static_cast<std::int32_t>(names.size() - 1)};
+}
+
+// ---- the interfaces the kernel offers plugins --------------------------------
+
+class Simulation::Declarer final : public Declarations {
+ public:
+  Declarer(Simulation& sim, const std::string& plugin) : sim_(sim), plugin_(plugin) {}
+
+  ParticleScalarId particle_scalar(const char* name, FieldUse use, double initial, const char* unit) override {
+    if (use == FieldUse::kRequire) {
+      sim_.required_fields_.emplace_back(std::string("particle:") + name, plugin_);
+      const ParticleScalarId existing = sim_.store_.find_scalar(name);
+      if (existing.valid()) return existing;
+    } else {
+      provided(std::string("particle:") + name);
+    }
+    return sim_.store_.add_scalar(name, initial, unit ? unit : "");
+  }
+  ParticleVec3Id particle_vec3(const char* name, FieldUse use, const char* unit) override {
+    if (use == FieldUse::kRequire) sim_.required_fields_.emplace_back(std::string("particle:") + name, plugin_);
+    else provided(std::string("particle:") + name);
+    return sim_.store_.add_vec3(name, unit ? unit : "");
+  }
+  WallScalarId wall_scalar(const char* name, FieldUse use, double initial, const char* /*unit*/) override {
+    if (use == FieldUse::kRequire) sim_.required_fields_.emplace_back(std::string("wall:") + name, plugin_);
+    else provided(std::string("wall:") + name);
+    return sim_.walls_.add_scalar_field(name, initial);
+  }
+  PairHistoryId pair_history(const char* name, int width, bool antisymmetric) override {
+    return sim_.neighbors_.history().add_field(name, width, antisymmetric);
+  }
+  PairHistoryId wall_history(const char* name, int width) override {
+    return sim_.walls_.history().add_field(name, width, false);
+  }
+  void material_property(const char* name, const char* /*unit*/) override {
+    sim_.required_material_props_.push_back(std::string(name) + "\n" + plugin_);
+  }
+  ObservableId observable(const char* name, const char* unit) override {
+    return sim_.observables_.add(name, unit ? unit : "");
+  }
+
+ private:
+  void provided(const std::string& key) { sim_.provided_fields_.push_back(key); }
+  Simulation& sim_;
+  std::string plugin_;
+};
+
+class Simulation::Setup final : public SetupContext {
+ public:
+  explicit Setup(Simulation& sim) : sim_(sim) {}
+  double dt() const override { return sim_.settings_.dt; }
+  int material_count() const override { return static_cast<int>(sim_.materials_.materials.size()); }
+  const char* material_name(int m) const override { return sim_.materials_.materials.at(static_cast<std::size_t>(m)).name.c_str(); }
+  double material_property(int m, const char* name) const override {
+    const Material& mat = sim_.materials_.materials.at(static_cast<std::size_t>(m));
+    if (std::strcmp(name, "density") == 0) return mat.density;
+    const auto v = mat.property(name);
+    if (!v) throw std::runtime_error(fmt::format("material '{}' has no property '{}'", mat.name, name));
+    return *v;
+  }
+  int species_count() const override { return static_cast<int>(sim_.materials_.species.size()); }
+  SpeciesInfo species(int s) const override {
+    const Species& sp = sim_.materials_.species.at(static_cast<std::size_t>(s));
+    const Material& mat = sim_.materials_.materials.at(static_cast<std::size_t>(sp.material));
+    return SpeciesInfo{sp.name.c_str(), sp.material, mat.density, sp.min_radius, sp.max_radius};
+  }
+  ParticleView particles() const override { return sim_.store_.view(); }
+  WallElementView wall_elements() const override { return sim_.walls_.element_view(); }
+  Plugin* find_plugin(const char* name) const override {
+    for (auto& slot : sim_.plugins_)
+      if (slot.name() == name) return &slot.plugin();
+    return nullptr;
+  }
+  const char* output_dir() const override { return sim_.output_dir_.c_str(); }
+  double expected_impact_speed() const override { return sim_.settings_.expected_impact_speed; }
+
+ private:
+  Simulation& sim_;
+};
+
+class Simulation::Editor final : public ParticleEditor {
+ public:
+  std::int64_t insert(const NewParticle& p) override {
+    inserts.push_back(p);
+    return static_cast<std::int64_t>(inserts.size() - 1);
+  }
+  void set_scalar(std::int64_t ticket, ParticleScalarId field, double value) override {
+    values.push_back({ticket, field, value});
+  }
+  void remove(std::size_t index) override { removals.push_back(index); }
+  bool empty() const { return inserts.empty() && removals.empty(); }
+
+  struct Value { std::int64_t ticket; ParticleScalarId field; double value; };
+  std::vector<NewParticle> inserts;
+  std::vector<Value> values;
+  std::vector<std::size_t> removals;
+};
+
+class ObservableWriter final : public ObservableSink {
+ public:
+  explicit ObservableWriter(std::vector<double>& values) : values_(values) {}
+  void set(ObservableId id, double value) override {
+    if (id.valid() && static_cast<std::size_t>(id.index) < values_.size()) values_[static_cast<std::size_t>(id.index)] = value;
+  }
+
+ private:
+  std::vector<double>& values_;
+};
+
+// ---- set-up -----------------------------------------------------------------
+
+Simulation::Simulation(SimulationSettings settings) : settings_(std::move(settings)) {
+  neighbors_.configure(settings_.domain_min, settings_.domain_max, settings_.skin);
+  static const char* kCore[][2] = {{"n_particles", "1"},       {"kinetic_energy", "J"}, {"rotational_energy", "J"},
+                                   {"mean_speed", "m/s"},      {"mean_contact_force", "N"}, {"n_contacts", "1"},
+                                   {"n_wall_contacts", "1"},   {"mean_wall_contact_force", "N"},
+                                   {"particles_lost", "1"}};
+  for (const auto& c : kCore) observables_.add(c[0], c[1]);
+  if (settings_.contact_log) {
+    pair_record_ = neighbors_.history().add_field("contact_record", ContactRecordLayout::kWidth, false);
+    wall_record_ = walls_.history().add_field("contact_record", ContactRecordLayout::kWidth, false);
+    pairs_.set_contact_record(pair_record_);
+    walls_.set_contact_record(wall_record_);
+  }
+}
+
+Simulation::~Simulation() = default;
+
+void Simulation::add_plugin(std::unique_ptr<PluginInstance> instance, std::unique_ptr<PluginLog> log) {
+  PluginSlot slot;
+  slot.instance = std::move(instance);
+  slot.log = std::move(log);
+  plugins_.push_back(std::move(slot));
+}
+
+void Simulation::declare_plugins() {
+  for (auto& slot : plugins_) {
+    Declarer d(*this, slot.name());
+    call_plugin(slot, "declare", [&](Plugin& p) { p.declare(d); });
+  }
+}
+
+void Simulation::check_needs() {
+  std::vector<std::string> problems;
+  for (const auto& [field, plugin] : required_fields_) {
+    if (std::find(provided_fields_.begin(), provided_fields_.end(), field) == provided_fields_.end()) {
+      const auto colon = field.find(':');
+      problems.push_back(fmt::format("plugin {} needs the per-{} field '{}', which no plugin in the pipeline provides",
+                                     plugin, field.substr(0, colon), field.substr(colon + 1)));
+    }
+  }
+  for (const auto& entry : required_material_props_) {
+    const auto nl = entry.find('\n');
+    const std::string prop = entry.substr(0, nl), plugin = entry.substr(nl + 1);
+    for (std::size_t m = 0; m < materials_.materials.size(); ++m) {
+      const Material& mat = materials_.materials[m];
+      if (!mat.property(prop))
+        problems.push_back(fmt::format("/materials/{}: material '{}' lacks '{}', which plugin {} requires; set /materials/{}/{}",
+                                       m, mat.name, prop, plugin, m,
+                                       (prop == "youngs_modulus" || prop == "poisson_ratio") ? prop : "properties/" + prop));
+    }
+  }
+  if (!problems.empty()) {
+    std::string text = fmt::format("{} problem{} with the pipeline's needs:", problems.size(), problems.size() == 1 ? "" : "s");
+    for (const auto& p : problems) text += "\n  " + p;
+    throw SceneError(text);
+  }
+}
+
+void Simulation::initialize() {
+  check_needs();
+  Setup ctx(*this);
+  for (auto& slot : plugins_) call_plugin(slot, "setup", [&](Plugin& p) { p.setup(ctx); });
+  collect_time_steps();
+  walls_.set_time(time_);
+  update_neighbors(true);
+  compute_forces();
+}
+
+// ---- the step -----------------------------------------------------------------
+
+StepContext Simulation::step_context(bool sample) {
+  StepContext ctx;
+  ctx.step = step_;
+  ctx.time = time_;
+  ctx.dt = settings_.dt;
+  ctx.threads = settings_.threads;
+  ctx.particles = store_.view();
+  ctx.wall_elements = walls_.element_view();
+  ctx.sample_step = sample;
+  return ctx;
+}
+
+double Simulation::interaction_range() const {
+  double range = 0.0;
+  for (const auto& slot : plugins_)
+    if (slot.has(kRolePairForce) || slot.has(kRoleWallForce)) range = std::max(range, slot.plugin().interaction_range());
+  return range;
+}
+
+void Simulation::reorder_store(const std::vector<std::int32_t>& new_to_old, std::size_t old_size) {
+  std::vector<std::int32_t> old_to_new(old_size, -1);
+  for (std::size_t k = 0; k < new_to_old.size(); ++k) old_to_new[static_cast<std::size_t>(new_to_old[k])] = static_cast<std::int32_t>(k);
+  store_.reorder(new_to_old);
+  neighbors_.remap_particles(old_to_new);
+  walls_.remap_particles(old_to_new, new_to_old.size());
+  needs_rebuild_ = true;
+}
+
+void Simulation::apply_edits(Editor& editor) {
+  if (editor.empty()) return;
+  const std::size_t old_n = store_.size();
+  if (!editor.removals.empty()) {
+    std::vector<std::uint8_t> dead(old_n, 0);
+    for (std::size_t i : editor.removals)
+      if (i < old_n) dead[i] = 1;
+    std::vector<std::int32_t> keep;
+    keep.reserve(old_n);
+    for (std::size_t i = 0; i < old_n; ++i)
+      if (!dead[i]) keep.push_back(static_cast<std::int32_t>(i));
+    reorder_store(keep, old_n);
+  }
+  const std::size_t first_new = store_.size();
+  for (const NewParticle& p : editor.inserts) {
+    if (p.species < 0 || static_cast<std::size_t>(p.species) >= materials_.species.size())
+      throw SceneError(fmt::format("a source inserted a particle of unknown species {}", p.species));
+    const Species& sp = materials_.species[static_cast<std::size_t>(p.species)];
+    const double r = p.radius > 0.0 ? p.radius : sp.max_radius;
+    const double m = materials_.materials[static_cast<std::size_t>(sp.material)].density * 4.0 / 3.0 * M_PI * r * r * r;
+    store_.append(store_.next_id(), p.species, sp.material, p.position, p.velocity, p.angular_velocity, r, m, 0.4 * m * r * r);
+  }
+  for (const auto& v : editor.values) {
+    const std::size_t idx = first_new + static_cast<std::size_t>(v.ticket);
+    if (idx < store_.size() && v.field.valid()) store_.scalar(v.field)[idx] = v.value;
+  }
+  if (!editor.inserts.empty()) {
+    std::vector<std::int32_t> identity(store_.size() - editor.inserts.size());
+    for (std::size_t i = 0; i < identity.size(); ++i) identity[i] = static_cast<std::int32_t>(i);
+    neighbors_.remap_particles(identity);
+    walls_.remap_particles(identity, store_.size());
+  }
+  needs_rebuild_ = true;
+}
+
+void Simulation::remove_outside_domain() {
+  const Vec3 lo = settings_.domain_min, hi = settings_.domain_max;
+  std::vector<std::int32_t> keep;
+  const std::size_t n = store_.size();
+  bool any = false;
+  for (std::size_t i = 0; i < n; ++i) {
+    const Vec3& x = store_.position[i];
+    const bool inside = x.x >= lo.x && x.x <= hi.x && x.y >= lo.y && x.y <= hi.y && x.z >= lo.z && x.z <= hi.z;
+    if (!inside) any = true;
+  }
+  if (!any) return;
+  keep.reserve(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const Vec3& x = store_.position[i];
+    if (x.x >= lo.x && x.x <= hi.x && x.y >= lo.y && x.y <= hi.y && x.z >= lo.z && x.z <= hi.z)
+      keep.push_back(static_cast<std::int32_t>(i));
+  }
+  lost_ += n - keep.size();
+  reorder_store(keep, n);
+}
+
+void Simulation::update_neighbors(bool force) {
+  const auto t0 = Clock::now();
+  const double range = interaction_range();
+  const std::size_t n = store_.size();
+  bool rebuild = force || needs_rebuild_ || neighbors_.needs_rebuild(store_.position.data(), n, range);
+  if (rebuild) {
+    remove_outside_domain();
+    if (settings_.sort_every_rebuilds > 0 && ++rebuilds_since_sort_ >= static_cast<std::uint64_t>(settings_.sort_every_rebuilds) &&
+        neighbors_.cell_order().size() == store_.size()) {
+      rebuilds_since_sort_ = 0;
+      const std::vector<std::int32_t> order = neighbors_.cell_order();
+      reorder_store(order, store_.size());
+    }
+    neighbors_.build(store_.position.data(), store_.radius.data(), store_.size(), range, settings_.threads);
+    needs_rebuild_ = false;
+  }
+  walls_.update_candidates(store_.position.data(), store_.radius.data(), store_.size(), range, settings_.skin, rebuild);
+  stage_times_.neighbor += seconds_since(t0);
+}
+
+void Simulation::compute_forces() {
+  const std::size_t n = store_.size();
+  Vec3* f = store_.force.data();
+  Vec3* t = store_.torque.data();
+  std::memset(static_cast<void*>(f), 0, n * sizeof(Vec3));
+  std::memset(static_cast<void*>(t), 0, n * sizeof(Vec3));
+  const bool sample = settings_.sample_every > 0 && step_ % settings_.sample_every == 0;
+  const double range = interaction_range();
+  StepContext ctx = step_context(sample);
+
+  auto t0 = Clock::now();
+  pairs_.build(neighbors_, ctx.particles, range, time_, settings_.threads, ended_);
+  stage_times_.pair_geometry += seconds_since(t0);
+  t0 = Clock::now();
+  walls_.find_contacts(store_.position.data(), store_.velocity.data(), store_.angular_velocity.data(), store_.radius.data(),
+                       n, range, time_, store_.id.data(), wall_contacts_, ended_);
+  stage_times_.wall_contacts += seconds_since(t0);
+
+  PairBatch pb = pairs_.batch(neighbors_);
+  WallBatch wb = wall_contacts_.batch(walls_.history());
+  for (auto& slot : plugins_) {
+    if (slot.has(kRolePairForce) && pb.size > 0) {
+      if (sample) snapshot_.assign(pb.force, pb.force + pb.size);
+      call_plugin(slot, "pair_forces", [&](Plugin& p) { p.pair_forces(ctx, pb); });
+      if (sample)
+        for (std::size_t k = 0; k < pb.size; ++k) slot.force_sum += norm(pb.force[k] - snapshot_[k]);
+    }
+    if (slot.has(kRoleWallForce) && wb.size > 0) {
+      if (sample) snapshot_.assign(wb.force, wb.force + wb.size);
+      call_plugin(slot, "wall_forces", [&](Plugin& p) { p.wall_forces(ctx, wb); });
+      if (sample)
+        for (std::size_t k = 0; k < wb.size; ++k) slot.force_sum += norm(wb.force[k] - snapshot_[k]);
+    }
+  }
+  t0 = Clock::now();
+  pairs_.scatter(f, t, n);
+  wall_contacts_.scatter(f, t);
+  pairs_.update_records(neighbors_);
+  wall_contacts_.update_records(walls_.history());
+  stage_times_.scatter += seconds_since(t0);
+  // Body forces last, straight into the particle arrays.
+  for (auto& slot : plugins_) {
+    if (!slot.has(kRoleBodyForce)) continue;
+    if (sample) snapshot_.assign(f, f + n);
+    call_plugin(slot, "body_forces", [&](Plugin& p) { p.body_forces(ctx); });
+    if (sample)
+      for (std::size_t i = 0; i < n; ++i) slot.force_sum += norm(f[i] - snapshot_[i]);
+  }
+  bool any_process = false;
+  for (auto& slot : plugins_) any_process = any_process || slot.has(kRoleProcess);
+  if (any_process) {
+    t0 = Clock::now();
+    Editor editor;
+    for (auto& slot : plugins_)
+      if (slot.has(kRoleProcess)) call_plugin(slot, "after_forces", [&](Plugin& p) { p.after_forces(ctx, pb, wb, editor); });
+    pending_edits_ = !editor.empty();
+    if (pending_edits_) deferred_editor_ = std::make_unique<Editor>(std::move(editor));
+    stage_times_.processes += seconds_since(t0);
+  }
+}
+
+void Simulation::kick_drift() {
+  const auto t0 = Clock::now();
+  const std::size_t n = store_.size();
+  const double dt = settings_.dt, h = 0.5 * settings_.dt;
+  Vec3* x = store_.position.data();
+  Vec3* v = store_.velocity.data();
+  Vec3* w = store_.angular_velocity.data();
+  const Vec3* f = store_.force.data();
+  const Vec3* t = store_.torque.data();
+  const double* m = store_.mass.data();
+  const double* I = store_.inertia.data();
+#pragma omp parallel for schedule(static) num_threads(settings_.threads)
+  for (std::size_t i = 0; i < n; ++i) {
+    v[i] += (h / m[i]) * f[i];
+    w[i] += (h / I[i]) * t[i];
+    x[i] += dt * v[i];
+  }
+  stage_times_.integration += seconds_since(t0);
+}
+
+void Simulation::kick() {
+  const auto t0 = Clock::now();
+  const std::size_t n = store_.size();
+  const double h = 0.5 * settings_.dt;
+  Vec3* v = store_.velocity.data();
+  Vec3* w = store_.angular_velocity.data();
+  const Vec3* f = store_.force.data();
+  const Vec3* t = store_.torque.data();
+  const double* m = store_.mass.data();
+  const double* I = store_.inertia.data();
+#pragma omp parallel for schedule(static) num_threads(settings_.threads)
+  for (std::size_t i = 0; i < n; ++i) {
+    v[i] += (h / m[i]) * f[i];
+    w[i] += (h / I[i]) * t[i];
+  }
+  stage_times_.integration += seconds_since(t0);
+}
+
+void Simulation::step() {
+  // 1. sources and sinks (and edits processes asked for last step)
+  auto t0 = Clock::now();
+  {
+    Editor editor;
+    StepContext ctx = step_context(false);
+    for (auto& slot : plugins_)
+      if (slot.has(kRoleSource)) call_plugin(slot, "sources", [&](Plugin& p) { p.sources(ctx, editor); });
+    if (deferred_editor_) {
+      apply_edits(*deferred_editor_);
+      deferred_editor_.reset();
+    }
+    apply_edits(editor);
+  }
+  stage_times_.sources += seconds_since(t0);
+  // 2. first half kick and drift; walls follow their motion exactly.
+  kick_drift();
+  time_ += settings_.dt;
+  walls_.set_time(time_);
+  // 3.-4. neighbours, geometry, forces
+  update_neighbors(false);
+  ++step_;
+  compute_forces();
+  // 5. second half kick, then processes after integration
+  kick();
+  bool any_process = false;
+  for (auto& slot : plugins_) any_process = any_process || slot.has(kRoleProcess);
+  if (any_process) {
+    t0 = Clock::now();
+    Editor editor;
+    StepContext ctx = step_context(false);
+    for (auto& slot : plugins_)
+      if (slot.has(kRoleProcess)) call_plugin(slot, "after_integration", [&](Plugin& p) { p.after_integration(ctx, editor); });
+    if (!editor.empty()) {
+      if (deferred_editor_) {
+        auto& d = *deferred_editor_;
+        d.inserts.insert(d.inserts.end(), editor.inserts.begin(), editor.inserts.end());
+        d.removals.insert(d.removals.end(), editor.removals.begin(), editor.removals.end());
+        for (auto v : editor.values) {
+          v.ticket += static_cast<std::int64_t>(d.inserts.size() - editor.inserts.size());
+          d.values.push_back(v);
+        }
+      } else {
+        deferred_editor_ = std::make_unique<Editor>(std::move(editor));
+      }
+    }
+    stage_times_.processes += seconds_since(t0);
+  }
+  particle_steps_ += store_.size();
+}
+
+// ---- observation and output -------------------------------------------------------
+
+const ObservableTable& Simulation::observe() {
+  const std::size_t n = store_.size();
+  double ke = 0.0, ker = 0.0, speed = 0.0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const double v2 = norm2(store_.velocity[i]);
+    ke += 0.5 * store_.mass[i] * v2;
+    ker += 0.5 * store_.inertia[i] * norm2(store_.angular_velocity[i]);
+    speed += std::sqrt(v2);
+  }
+  const auto pt = pairs_.totals();
+  const auto wt = wall_contacts_.totals();
+  auto& val = observables_.values;
+  std::fill(val.begin(), val.end(), 0.0);
+  val[0] = static_cast<double>(n);
+  val[1] = ke;
+  val[2] = ker;
+  val[3] = n ? speed / static_cast<double>(n) : 0.0;
+  val[4] = pt.contacts ? pt.force_sum / static_cast<double>(pt.contacts) : 0.0;
+  val[5] = static_cast<double>(pt.contacts);
+  val[6] = static_cast<double>(wt.contacts);
+  val[7] = wt.contacts ? wt.force_sum / static_cast<double>(wt.contacts) : 0.0;
+  val[8] = static_cast<double>(lost_);
+  ObservableWriter sink(val);
+  StepContext ctx = step_context(false);
+  for (auto& slot : plugins_) call_plugin(slot, "observe", [&](Plugin& p) { p.observe(ctx, sink); });
+  return observables_;
+}
+
+void Simulation::write_outputs(std::int32_t frame, bool final) {
+  const auto t0 = Clock::now();
+  bool any_writer = false;
+  for (auto& slot : plugins_) any_writer = any_writer || slot.has(kRoleWriter);
+  if (!any_writer) return;
+  OutputView out = output_view(frame, final);
+  for (auto& slot : plugins_) {
+    if (!slot.has(kRoleWriter)) continue;
+    call_plugin(slot, final ? "finish" : "write", [&](Plugin& p) {
+      if (final) p.finish(out.context);
+      else p.write(out.context);
+    });
+  }
+  stage_times_.output += seconds_since(t0);
+}
+
+Simulation::OutputView Simulation::output_view(std::int32_t frame, bool final) {
+  OutputView out;
+  for (const auto& f : store_.scalar_fields()) out.scalar_names.push_back(f.name.c_str());
+  for (const auto& f : store_.vec3_fields()) out.vec3_names.push_back(f.name.c_str());
+  for (const auto& name : walls_.scalar_field_names()) out.wall_scalar_names.push_back(name.c_str());
+  for (const auto& name : observables_.names) out.observable_names.push_back(name.c_str());
+  out.surfaces = walls_.surfaces(settings_.domain_min, settings_.domain_max);
+  OutputContext& c = out.context;
+  c.step = step_;
+  c.time = time_;
+  c.frame = frame;
+  c.final = final;
+  c.output_dir = output_dir_.c_str();
+  c.particles = store_.view();
+  c.particle_scalar_names = out.scalar_names.data();
+  c.n_particle_scalars = static_cast<std::int32_t>(out.scalar_names.size());
+  c.particle_vec3_names = out.vec3_names.data();
+  c.n_particle_vec3 = static_cast<std::int32_t>(out.vec3_names.size());
+  c.wall_elements = walls_.element_view();
+  c.wall_scalar_names = out.wall_scalar_names.data();
+  c.n_wall_scalars = static_cast<std::int32_t>(out.wall_scalar_names.size());
+  c.walls = out.surfaces.data();
+  c.n_walls = static_cast<std::int32_t>(out.surfaces.size());
+  c.observable_names = out.observable_names.data();
+  c.observable_values = observables_.values.data();
+  c.n_observables = static_cast<std::int32_t>(observables_.values.size());
+  return out;
+}
+
+std::vector<EndedContact> Simulation::take_ended_contacts() {
+  std::vector<EndedContact> out;
+  out.swap(ended_);
+  return out;
+}
+
+}  // namespace granula::kernel

@@ -1,0 +1,165 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+// One simulation: the store, walls, neighbour list, the pipeline's plugins and
+// the time loop (DESIGN.md, "One time step"):
+//   1. sources (insert / delete particles), particles leaving the domain removed
+//   2. kick + drift (velocity Verlet, first half), walls moved to the new time
+//   3. neighbour list and wall candidates rebuilt when needed (skin criterion)
+//   4. pair geometry once per pair; pair, wall and body forces; deterministic scatter
+//   5. processes after forces, second half kick, processes after integration
+//   6. observables and writers at output times
+#include <chrono>
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "core/materials.hpp"
+#include "core/particle_store.hpp"
+#include "granula/plugin.hpp"
+#include "neighbor/neighbor_list.hpp"
+#include "plugin_host/plugin_registry.hpp"
+#include "sim/contact_log.hpp"
+#include "sim/pair_contacts.hpp"
+#include "sim/plugin_slot.hpp"
+#include "walls/wall_set.hpp"
+
+namespace granula::kernel {
+
+struct SimulationSettings {
+  double dt = 1e-6;
+  std::uint64_t steps = 0;
+  double output_interval = 0.0;  // 0: only the first and last output
+  double progress_interval_s = 2.0;
+  bool progress = true;
+  bool contact_log = true;
+  int threads = 1;
+  double skin = 1e-3;
+  Vec3 domain_min, domain_max;
+  int sort_every_rebuilds = 20;
+  double expected_impact_speed = 5.0;
+  std::uint64_t sample_every = 100;  // steps between per-plugin force-share samples
+};
+
+// Names and values of the time-series columns, fixed at setup.
+struct ObservableTable {
+  std::vector<std::string> names;
+  std::vector<std::string> units;
+  std::vector<double> values;
+  ObservableId add(const std::string& name, const std::string& unit);
+};
+
+class Simulation {
+ public:
+  explicit Simulation(SimulationSettings settings);
+  ~Simulation();
+
+  SimulationSettings& settings() { return settings_; }
+  ParticleStore& store() { return store_; }
+  WallSet& walls() { return walls_; }
+  MaterialTable& materials() { return materials_; }
+  NeighborList& neighbors() { return neighbors_; }
+
+  // Pipeline order is call order within each stage.
+  void add_plugin(std::unique_ptr<PluginInstance> instance, std::unique_ptr<PluginLog> log);
+  const std::vector<PluginSlot>& plugins() const { return plugins_; }
+
+  // Phase 1: every plugin declares its fields, history, material properties and
+  // observables. Throws SceneError naming the plugin for an inconsistent need.
+  void declare_plugins();
+  // Phase 2 (after particles were added): checks needs, lets plugins set up,
+  // collects time-step limits, computes initial forces.
+  void initialize();
+
+  void step();
+  std::uint64_t step_index() const { return step_; }
+  double time() const { return time_; }
+
+  // Observables at the current state (core columns, then plugins').
+  const ObservableTable& observe();
+  // Writer plugins at an output time.
+  void write_outputs(std::int32_t frame, bool final);
+  // Calls f with an OutputContext of the current state (e.g. particles_final.csv).
+  template <class F>
+  void with_output_context(std::int32_t frame, bool final, F&& f) {
+    OutputView out = output_view(frame, final);
+    f(out.context);
+  }
+  // Contacts that ended since the last call, moved out.
+  std::vector<EndedContact> take_ended_contacts();
+
+  struct TimeStepFinding {
+    std::string source;  // "kernel" or a plugin instance name
+    std::string what;
+    double dt_limit = 0.0;  // stability limit, or a resolved time scale
+    bool is_limit = true;
+  };
+  const std::vector<TimeStepFinding>& time_step_findings() const { return time_step_findings_; }
+
+  struct StageTimes {
+    double sources = 0, integration = 0, neighbor = 0, pair_geometry = 0, wall_contacts = 0, scatter = 0,
+           processes = 0, output = 0;
+  };
+  const StageTimes& stage_times() const { return stage_times_; }
+  std::uint64_t particles_lost() const { return lost_; }
+  void set_output_dir(const std::string& dir) { output_dir_ = dir; }
+  std::uint64_t particle_steps() const { return particle_steps_; }
+  double interaction_range() const;
+
+ private:
+  class Declarer;
+  class Setup;
+  class Editor;
+
+  // Storage behind an OutputContext (names and wall surfaces).
+  struct OutputView {
+    OutputContext context;
+    std::vector<const char*> scalar_names, vec3_names, wall_scalar_names, observable_names;
+    std::vector<WallSurfaceView> surfaces;
+  };
+  OutputView output_view(std::int32_t frame, bool final);
+
+  void apply_edits(Editor& editor);
+  void remove_outside_domain();
+  void reorder_store(const std::vector<std::int32_t>& new_to_old, std::size_t old_size);
+  void update_neighbors(bool force);
+  void compute_forces();
+  void kick_drift();
+  void kick();
+  StepContext step_context(bool sample);
+  void collect_time_steps();
+  void check_needs();
+
+  SimulationSettings settings_;
+  ParticleStore store_;
+  MaterialTable materials_;
+  WallSet walls_;
+  NeighborList neighbors_;
+  PairContacts pairs_;
+  WallContacts wall_contacts_;
+  std::vector<PluginSlot> plugins_;
+  ObservableTable observables_;
+  std::vector<EndedContact> ended_;
+
+  PairHistoryId pair_record_, wall_record_;
+  std::vector<std::string> required_material_props_;
+  std::vector<std::pair<std::string, std::string>> required_fields_;  // ("particle:name", plugin)
+  std::vector<std::string> provided_fields_;
+  std::string output_dir_;
+  std::unique_ptr<Editor> deferred_editor_;  // edits processes asked for, applied at the next step's start
+  bool pending_edits_ = false;
+
+  std::vector<TimeStepFinding> time_step_findings_;
+  StageTimes stage_times_;
+  std::uint64_t step_ = 0;
+  double time_ = 0.0;
+  std::uint64_t lost_ = 0;
+  std::uint64_t particle_steps_ = 0;
+  std::uint64_t rebuilds_since_sort_ = 0;
+  bool needs_rebuild_ = true;
+  std::vector<Vec3> snapshot_;
+  ObservableId core_obs_begin_;
+};
+
+}  // namespace granula::kernel
