@@ -1,0 +1,173 @@
+// SPDX-License-Identifier: MIT
+// The Verlet list against brute force, and history carried across rebuilds
+// and re-sorts.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <random>
+#include <set>
+
+#include "neighbor/neighbor_list.hpp"
+
+using granula::Vec3;
+using granula::kernel::NeighborList;
+
+namespace {
+
+struct Cloud {
+  std::vector<Vec3> x;
+  std::vector<double> r;
+};
+
+Cloud random_cloud(std::size_t n, double box, unsigned seed) {
+  std::mt19937_64 rng(seed);
+  Cloud c;
+  for (std::size_t i = 0; i < n; ++i) {
+    auto u = [&] { return static_cast<double>(rng() >> 11) * 0x1.0p-53; };
+    c.x.push_back({u() * box, u() * box, u() * box});
+    c.r.push_back(0.5e-3 + 0.5e-3 * u());
+  }
+  return c;
+}
+
+std::set<std::pair<int, int>> brute_force(const Cloud& c, double pad) {
+  std::set<std::pair<int, int>> pairs;
+  for (std::size_t i = 0; i < c.x.size(); ++i)
+    for (std::size_t j = i + 1; j < c.x.size(); ++j) {
+      const double cut = c.r[i] + c.r[j] + pad;
+      if (granula::norm2(c.x[j] - c.x[i]) < cut * cut) pairs.insert({static_cast<int>(i), static_cast<int>(j)});
+    }
+  return pairs;
+}
+
+std::set<std::pair<int, int>> listed(const NeighborList& list) {
+  std::set<std::pair<int, int>> pairs;
+  for (std::size_t i = 0; i < list.rows(); ++i)
+    for (int k = list.offsets()[i]; k < list.offsets()[i + 1]; ++k) pairs.insert({static_cast<int>(i), list.neighbors()[k]});
+  return pairs;
+}
+
+}  // namespace
+
+TEST(NeighborList, MatchesBruteForceForAnyThreadCount) {
+  const Cloud c = random_cloud(2000, 0.02, 1);
+  for (int threads : {1, 2, 3}) {
+    NeighborList list;
+    list.configure({0, 0, 0}, {0.02, 0.02, 0.02}, 2e-4);
+    list.build(c.x.data(), c.r.data(), c.x.size(), 1e-4, threads);
+    EXPECT_EQ(listed(list), brute_force(c, 3e-4)) << threads << " threads";
+    // Rows sorted ascending and strictly j > i: the merge that carries history relies on it.
+    for (std::size_t i = 0; i < list.rows(); ++i)
+      for (int k = list.offsets()[i]; k < list.offsets()[i + 1]; ++k) {
+        EXPECT_GT(list.neighbors()[k], static_cast<int>(i));
+        if (k > list.offsets()[i]) {
+          EXPECT_LT(list.neighbors()[k - 1], list.neighbors()[k]);
+        }
+      }
+  }
+}
+
+TEST(NeighborList, RebuildTriggersAtHalfSkin) {
+  Cloud c = random_cloud(100, 0.01, 2);
+  NeighborList list;
+  list.configure({0, 0, 0}, {0.01, 0.01, 0.01}, 1e-3);
+  list.build(c.x.data(), c.r.data(), c.x.size(), 0.0, 1);
+  EXPECT_FALSE(list.needs_rebuild(c.x.data(), c.x.size(), 0.0));
+  c.x[17].x += 0.49e-3;
+  EXPECT_FALSE(list.needs_rebuild(c.x.data(), c.x.size(), 0.0));
+  c.x[17].x += 0.02e-3;  // now 0.51 mm > skin / 2
+  EXPECT_TRUE(list.needs_rebuild(c.x.data(), c.x.size(), 0.0));
+  // A larger interaction range than the list was built for forces a rebuild.
+  c.x[17].x -= 0.02e-3;
+  EXPECT_TRUE(list.needs_rebuild(c.x.data(), c.x.size(), 1e-4));
+}
+
+TEST(NeighborList, HistoryFollowsPairsAcrossRebuildAndResort) {
+  Cloud c = random_cloud(500, 0.01, 3);
+  NeighborList list;
+  list.configure({0, 0, 0}, {0.01, 0.01, 0.01}, 5e-4);
+  auto spring = list.history().add_field("spring", 3, true);
+  auto volume = list.history().add_field("volume", 1, false);
+  list.build(c.x.data(), c.r.data(), c.x.size(), 0.0, 1);
+  // Tag every pair's history with its particle indices.
+  auto arrays = list.history().arrays();
+  for (std::size_t i = 0; i < list.rows(); ++i)
+    for (int k = list.offsets()[i]; k < list.offsets()[i + 1]; ++k) {
+      const int j = list.neighbors()[k];
+      double* s = arrays.slot(spring, k);
+      s[0] = static_cast<double>(i);
+      s[1] = static_cast<double>(j);
+      s[2] = 1.0;
+      arrays.slot(volume, k)[0] = static_cast<double>(i * 10000 + j);
+      list.history().active()[k] = 1;
+    }
+  const auto before = listed(list);
+  // Plain rebuild with unchanged positions: every pair keeps its values.
+  list.build(c.x.data(), c.r.data(), c.x.size(), 0.0, 2);
+  ASSERT_EQ(listed(list), before);
+  arrays = list.history().arrays();
+  for (std::size_t i = 0; i < list.rows(); ++i)
+    for (int k = list.offsets()[i]; k < list.offsets()[i + 1]; ++k) {
+      EXPECT_EQ(arrays.slot(spring, k)[0], static_cast<double>(i));
+      EXPECT_EQ(arrays.slot(spring, k)[1], static_cast<double>(list.neighbors()[k]));
+    }
+  // Reverse the particle order: pair (i, j) becomes (n-1-j, n-1-i), swapped,
+  // so the antisymmetric spring flips sign and the volume does not.
+  const int n = static_cast<int>(c.x.size());
+  std::vector<std::int32_t> old_to_new(c.x.size());
+  Cloud reversed = c;
+  for (int i = 0; i < n; ++i) {
+    old_to_new[i] = n - 1 - i;
+    reversed.x[n - 1 - i] = c.x[i];
+    reversed.r[n - 1 - i] = c.r[i];
+  }
+  list.remap_particles(old_to_new);
+  list.build(reversed.x.data(), reversed.r.data(), reversed.x.size(), 0.0, 1);
+  arrays = list.history().arrays();
+  std::size_t checked = 0;
+  for (std::size_t i = 0; i < list.rows(); ++i)
+    for (int k = list.offsets()[i]; k < list.offsets()[i + 1]; ++k) {
+      const int j = list.neighbors()[k];
+      const int oi = n - 1 - j, oj = n - 1 - static_cast<int>(i);  // original (oi < oj)
+      const double* s = arrays.slot(spring, k);
+      EXPECT_EQ(s[0], -static_cast<double>(oi));
+      EXPECT_EQ(s[1], -static_cast<double>(oj));
+      EXPECT_EQ(s[2], -1.0);
+      EXPECT_EQ(arrays.slot(volume, k)[0], static_cast<double>(oi * 10000 + oj));
+      ++checked;
+    }
+  EXPECT_EQ(checked, before.size());
+}
+
+TEST(NeighborList, DeletedParticlesDropTheirPairs) {
+  Cloud c = random_cloud(300, 0.008, 4);
+  NeighborList list;
+  list.configure({0, 0, 0}, {0.008, 0.008, 0.008}, 5e-4);
+  auto tag = list.history().add_field("tag", 1, false);
+  list.build(c.x.data(), c.r.data(), c.x.size(), 0.0, 1);
+  auto arrays = list.history().arrays();
+  for (std::size_t i = 0; i < list.rows(); ++i)
+    for (int k = list.offsets()[i]; k < list.offsets()[i + 1]; ++k) {
+      arrays.slot(tag, k)[0] = static_cast<double>(i * 1000 + list.neighbors()[k]) + 1.0;
+      list.history().active()[k] = 1;
+    }
+  // Delete every third particle and compact.
+  std::vector<std::int32_t> old_to_new(c.x.size(), -1);
+  Cloud kept;
+  std::vector<int> original;
+  for (std::size_t i = 0; i < c.x.size(); ++i) {
+    if (i % 3 == 0) continue;
+    old_to_new[i] = static_cast<std::int32_t>(kept.x.size());
+    original.push_back(static_cast<int>(i));
+    kept.x.push_back(c.x[i]);
+    kept.r.push_back(c.r[i]);
+  }
+  list.remap_particles(old_to_new);
+  list.build(kept.x.data(), kept.r.data(), kept.x.size(), 0.0, 1);
+  arrays = list.history().arrays();
+  for (std::size_t i = 0; i < list.rows(); ++i)
+    for (int k = list.offsets()[i]; k < list.offsets()[i + 1]; ++k) {
+      const int oi = original[i], oj = original[list.neighbors()[k]];
+      EXPECT_EQ(arrays.slot(tag, k)[0], static_cast<double>(oi * 1000 + oj) + 1.0);
+    }
+}
