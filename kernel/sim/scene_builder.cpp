@@ -10,6 +10,7 @@
 #include "plugin_host/plugin_registry.hpp"
 #include "sim/run.hpp"
 #include "walls/stl_reader.hpp"
+#include "walls/wall_set.hpp"
 
 namespace granula::kernel {
 
@@ -77,18 +78,15 @@ void add_materials(const LoadedConfig& config, MaterialTable& table) {
   }
 }
 
-WallMotion read_motion(const json& w) {
-  WallMotion motion;
+RigidMotion read_motion(const json& w) {
+  RigidMotion motion;
   if (!w.contains("motion")) return motion;
   const json& m = w.at("motion");
   if (m.contains("rotation")) {
     const json& r = m.at("rotation");
-    motion.rotating = true;
-    motion.axis_point = vec3(r.at("axis_point"));
-    motion.axis = vec3(r.at("axis"));
-    motion.omega = r.at("rpm").get<double>() * 2.0 * M_PI / 60.0;
+    motion = RigidMotion::rotation(vec3(r.at("axis_point")), vec3(r.at("axis")), r.at("rpm").get<double>());
   }
-  if (m.contains("translation")) motion.velocity = vec3(m.at("translation").at("velocity"));
+  if (m.contains("translation")) motion.with_translation(vec3(m.at("translation").at("velocity")));
   return motion;
 }
 
@@ -100,7 +98,7 @@ void add_walls(const LoadedConfig& config, const MaterialTable& table, WallSet& 
     const std::string name = w.at("name").get<std::string>();
     const std::string type = w.at("type").get<std::string>();
     const std::int32_t material = table.material_index(w.at("material").get<std::string>());
-    const WallMotion motion = read_motion(w);
+    const RigidMotion motion = read_motion(w);
     try {
       if (type == "plane") {
         walls.add_plane(name, vec3(w.at("point")), vec3(w.at("normal")), material, motion);
@@ -108,7 +106,8 @@ void add_walls(const LoadedConfig& config, const MaterialTable& table, WallSet& 
         walls.add_disc(name, vec3(w.at("center")), vec3(w.at("normal")), w.at("radius").get<double>(), material, motion);
       } else if (type == "cylinder") {
         walls.add_cylinder(name, vec3(w.at("base")), vec3(w.at("axis")), w.at("radius").get<double>(),
-                           w.at("length").get<double>(), w.at("side").get<std::string>() == "inside", material, motion);
+                           w.at("length").get<double>(), w.at("side").get<std::string>() == "inside" ? CylinderSide::kInside : CylinderSide::kOutside, material,
+                           motion);
       } else if (type == "mesh") {
         const std::filesystem::path file = config.base_dir / w.at("file").get<std::string>();
         walls.add_mesh(name, read_stl(file, w.at("scale").get<double>()), material, motion);

@@ -10,6 +10,7 @@
 #include <fmt/format.h>
 
 #include "sim/run.hpp"
+#include "sim/wall_forces.hpp"
 
 namespace granula::kernel {
 
@@ -51,7 +52,7 @@ class Simulation::Declarer final : public Declarations {
   WallScalarId wall_scalar(const char* name, FieldUse use, double initial, const char* /*unit*/) override {
     if (use == FieldUse::kRequire) sim_.required_fields_.emplace_back(std::string("wall:") + name, plugin_);
     else provided(std::string("wall:") + name);
-    return sim_.walls_.add_scalar_field(name, initial);
+    return WallScalarId{sim_.walls_.add_scalar_field(name, initial)};
   }
   PairHistoryId pair_history(const char* name, int width, bool antisymmetric) override {
     return sim_.neighbors_.history().add_field(name, width, antisymmetric);
@@ -147,7 +148,6 @@ Simulation::Simulation(SimulationSettings settings) : settings_(std::move(settin
     pair_record_ = neighbors_.history().add_field("contact_record", ContactRecordLayout::kWidth, false);
     wall_record_ = walls_.history().add_field("contact_record", ContactRecordLayout::kWidth, false);
     pairs_.set_contact_record(pair_record_);
-    walls_.set_contact_record(wall_record_);
   }
 }
 
@@ -325,11 +325,11 @@ void Simulation::compute_forces() {
   stage_times_.pair_geometry += seconds_since(t0);
   t0 = Clock::now();
   walls_.find_contacts(store_.position.data(), store_.velocity.data(), store_.angular_velocity.data(), store_.radius.data(),
-                       n, range, time_, store_.id.data(), wall_contacts_, ended_);
+                       n, range, wall_contacts_);
   stage_times_.wall_contacts += seconds_since(t0);
 
   PairBatch pb = pairs_.batch(neighbors_);
-  WallBatch wb = wall_contacts_.batch(walls_.history());
+  WallBatch wb = wall_contacts_.batch(walls_.history().arrays());
   for (auto& slot : plugins_) {
     if (slot.has(kRolePairForce) && pb.size > 0) {
       if (sample) snapshot_.assign(pb.force, pb.force + pb.size);
@@ -346,9 +346,9 @@ void Simulation::compute_forces() {
   }
   t0 = Clock::now();
   pairs_.scatter(f, t, n);
-  wall_contacts_.scatter(f, t);
+  scatter_wall_forces(wall_contacts_, f, t, settings_.threads);
   pairs_.update_records(neighbors_);
-  wall_contacts_.update_records(walls_.history());
+  track_wall_contacts(wall_contacts_, walls_.history(), wall_record_, walls_, store_.id.data(), time_, ended_);
   stage_times_.scatter += seconds_since(t0);
   // Body forces last, straight into the particle arrays.
   for (auto& slot : plugins_) {
@@ -472,7 +472,7 @@ const ObservableTable& Simulation::observe() {
     speed += std::sqrt(v2);
   }
   const auto pt = pairs_.totals();
-  const auto wt = wall_contacts_.totals();
+  const auto wt = wall_totals(wall_contacts_);
   auto& val = observables_.values;
   std::fill(val.begin(), val.end(), 0.0);
   val[0] = static_cast<double>(n);

@@ -23,6 +23,7 @@
 #include "sim/contact_log.hpp"
 #include "sim/pair_contacts.hpp"
 #include "sim/plugin_slot.hpp"
+#include "walls/wall_contacts.hpp"
 #include "walls/wall_set.hpp"
 
 namespace granula::kernel {
