@@ -1,0 +1,150 @@
+// SPDX-License-Identifier: MIT
+// Runs the real `granula` executable: the run output contract on a short run of
+// the built-in default scene, and clear refusals (non-zero exit, a message naming
+// where, no output folder) for each kind of bad input.
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+namespace {
+
+struct Result {
+  int exit_code;
+  std::string out, err;
+};
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+fs::path scratch(const std::string& name) {
+  const fs::path dir = fs::path(GRANULA_TEST_BINARY_DIR) / "scratch" / ("cli_" + name);
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  return dir;
+}
+
+Result granula(const std::string& args, const fs::path& dir) {
+  const std::string cmd = std::string(GRANULA_EXECUTABLE) + " " + args + " >" + (dir / "stdout").string() + " 2>" +
+                          (dir / "stderr").string();
+  const int status = std::system(cmd.c_str());
+  return {WEXITSTATUS(status), slurp(dir / "stdout"), slurp(dir / "stderr")};
+}
+
+// A small valid scene: a few particles dropped on a plane.
+json small_scene() {
+  return json::parse(R"({
+    "time": { "dt": 2e-6, "steps": 200 },
+    "domain": { "min": [-0.05, -0.05, -0.01], "max": [0.05, 0.05, 0.1] },
+    "output": { "interval": 1e-4 },
+    "materials": [ { "name": "m", "density": 2922, "youngs_modulus": 1.68e9, "poisson_ratio": 0.25 } ],
+    "species": [ { "name": "p", "material": "m", "radius": 2.1e-3 } ],
+    "walls": [ { "name": "floor", "type": "plane", "point": [0, 0, 0], "normal": [0, 0, 1], "material": "m" } ],
+    "particles": [ { "type": "fill", "species": "p", "count": 50, "arrangement": "lattice",
+                     "region": { "type": "box", "min": [-0.02, -0.02, 0.0], "max": [0.02, 0.02, 0.04] },
+                     "velocity": [0, 0, -0.5] } ],
+    "pipeline": [
+      { "plugin": "body.gravity" },
+      { "plugin": "contact.hertz_mindlin", "params": { "restitution": 0.73, "friction": 0.456 } }
+    ]
+  })");
+}
+
+void write_json(const fs::path& p, const json& j) { std::ofstream(p) << j.dump(2); }
+
+std::string first_line(const std::string& text) { return text.substr(0, text.find('\n')); }
+
+}  // namespace
+
+TEST(Cli, DefaultSceneWritesTheRunOutputContract) {
+  const fs::path dir = scratch("default");
+  const Result r = granula("run --out " + (dir / "out").string() + " --set /time/duration=0.002 --quiet", dir);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const fs::path out = dir / "out";
+  for (const char* f : {"resolved_config.json", "summary.json", "timeseries.csv", "contacts.csv", "particles_final.csv"})
+    EXPECT_TRUE(fs::exists(out / f)) << f;
+  const json summary = json::parse(slurp(out / "summary.json"));
+  for (const char* key : {"steps", "simulated_time", "wall_time_s", "particle_steps_per_s", "threads", "n_particles", "plugins"})
+    EXPECT_TRUE(summary.contains(key)) << key;
+  EXPECT_EQ(summary["steps"].get<int>(), 1000);
+  EXPECT_TRUE(summary["plugins"].contains("contact.hertz_mindlin"));
+  EXPECT_TRUE(summary["plugins"]["contact.hertz_mindlin"].contains("wall_time_share"));
+  // --set reached the run and the resolved config records it, defaults filled in.
+  const json resolved = json::parse(slurp(out / "resolved_config.json"));
+  EXPECT_DOUBLE_EQ(resolved["time"]["duration"].get<double>(), 0.002);
+  EXPECT_TRUE(resolved["neighbor"].contains("sort_every_rebuilds"));
+  const std::string header = first_line(slurp(out / "timeseries.csv"));
+  EXPECT_EQ(header.rfind("step,time,n_particles,kinetic_energy,", 0), 0u) << header;
+  for (const char* col : {"mean_speed", "mean_contact_force", "n_contacts"}) EXPECT_NE(header.find(col), std::string::npos) << col;
+  EXPECT_EQ(first_line(slurp(out / "contacts.csv")), "i,j,partner,t_start,t_end,duration,max_overlap,max_normal_force");
+  EXPECT_EQ(first_line(slurp(out / "particles_final.csv")).rfind("id,species,x,y,z,vx,vy,vz,wx,wy,wz,radius,mass", 0), 0u);
+}
+
+TEST(Cli, CheckAcceptsAValidConfig) {
+  const fs::path dir = scratch("check_ok");
+  write_json(dir / "scene.json", small_scene());
+  const Result r = granula("check " + (dir / "scene.json").string(), dir);
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+}
+
+struct BadCase {
+  const char* name;
+  const char* pointer;      // where the error must point
+  const char* fragment;     // a phrase the message must contain
+};
+
+class CliRefuses : public ::testing::TestWithParam<BadCase> {};
+
+TEST_P(CliRefuses, BadInputGetsAClearErrorAndNoOutput) {
+  const BadCase& c = GetParam();
+  const fs::path dir = scratch(c.name);
+  json scene = small_scene();
+  const std::string kind = c.name;
+  if (kind == "unknown_key") scene["pipeline"][1]["params"]["fricton"] = 0.4;
+  if (kind == "wrong_type") scene["time"]["dt"] = "fast";
+  if (kind == "out_of_range") scene["pipeline"][1]["params"]["restitution"] = 1.4;
+  if (kind == "missing_plugin") scene["pipeline"][1]["plugin"] = "contact.hertz_mindlinn";
+  if (kind == "malformed_stl") {
+    std::ofstream(dir / "broken.stl") << "solid broken\n facet normal 0 0 1\n  outer loop\n   vertex 0 0 x\n";
+    scene["walls"].push_back({{"name", "plate"}, {"type", "mesh"}, {"file", "broken.stl"}, {"material", "m"}});
+  }
+  write_json(dir / "scene.json", scene);
+  const Result r = granula("run " + (dir / "scene.json").string() + " --out " + (dir / "out").string(), dir);
+  EXPECT_NE(r.exit_code, 0);
+  EXPECT_NE(r.err.find(c.pointer), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find(c.fragment), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("scene.json"), std::string::npos) << "the message names the file: " << r.err;
+  EXPECT_FALSE(fs::exists(dir / "out")) << "nothing may be written for a refused config";
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Inputs, CliRefuses,
+    ::testing::Values(BadCase{"unknown_key", "/pipeline/1/params/fricton", "did you mean \"friction\""},
+                      BadCase{"wrong_type", "/time/dt", "number"},
+                      BadCase{"out_of_range", "/pipeline/1/params/restitution", "1.4"},
+                      BadCase{"missing_plugin", "/pipeline/1/plugin", "contact.hertz_mindlin"},
+                      BadCase{"malformed_stl", "/walls/1", "broken.stl"}),
+    [](const auto& info) { return std::string(info.param.name); });
+
+TEST(Cli, PluginsListsTheInTreePlugins) {
+  const fs::path dir = scratch("plugins");
+  const Result r = granula("plugins --json", dir);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const json list = json::parse(r.out);
+  std::vector<std::string> ids;
+  for (const auto& p : list) ids.push_back(p.at("id").get<std::string>());
+  for (const char* id : {"body.gravity", "contact.hertz_mindlin", "contact.linear_spring_dashpot", "writer.vtk", "writer.csv"})
+    EXPECT_NE(std::find(ids.begin(), ids.end(), id), ids.end()) << id;
+}
