@@ -57,4 +57,24 @@ LoadedConfig load_config_json(nlohmann::json doc, const std::string& source_name
                               const std::filesystem::path& base_dir,
                               const std::vector<ConfigOverride>& overrides, PluginRegistry& registry);
 
+// The pieces of load_config, for the CLI, tests and tools.
+
+// "/json/pointer=value" (the text after --set). Throws std::invalid_argument,
+// a usage error, if there is no '=' or the pointer is not a JSON pointer.
+ConfigOverride parse_override(const std::string& text);
+// Applies the overrides in order. A pointer whose parent does not exist is a
+// problem naming that parent (with "did you mean" over the keys that do).
+std::vector<ConfigProblem> apply_overrides(nlohmann::json& doc, const std::vector<ConfigOverride>& overrides);
+// Parses a JSON file; a syntax error is a ConfigError naming line and column,
+// and so is a key that appears twice in one object.
+nlohmann::json read_json_file(const std::filesystem::path& file, const std::string& source_name);
+nlohmann::json parse_json_text(const std::string& text, const std::string& source_name);
+// Every problem of a document (overrides already applied), filling the
+// kernel's and the plugins' defaults into it on the way.
+std::vector<ConfigProblem> validate_config(nlohmann::json& doc, PluginRegistry& registry);
+// The kernel schema (kernel/config/kernel_schema.json, embedded at build time).
+const nlohmann::json& kernel_schema();
+// "error: <source>: N problems" and one indented line per problem.
+std::string format_problems(const std::string& source, const std::vector<ConfigProblem>& problems);
+
 }  // namespace granula::kernel

@@ -34,9 +34,28 @@ class PluginError : public std::runtime_error {
 
 // A library found on the path (not necessarily loaded).
 struct PluginFile {
-  std::string id;                // from the file name
+  // The plugin id. The file name (id with '.' -> '_') cannot say which '_' was
+  // a '.', so until the library is loaded this is a guess that is right for
+  // every "<role>.<name>" id (the stem's first '_' read as '.'); after loading
+  // it is the descriptor's id. Look plugins up with has()/load(), which compare
+  // file names, not with this field.
+  std::string id;
   std::filesystem::path path;
+  std::string stem;              // the file name without ".so"
+  int abi_version = -1;          // N of its granula_plugin_abi<N> symbol
 };
+
+// A .so on the path that is not a granula plugin (no granula_plugin_abi<N> in
+// section "granula", or not a readable library); skipped, kept for messages.
+struct IgnoredFile {
+  std::filesystem::path path;
+  std::string reason;
+};
+
+// "contact.hertz_mindlin" -> "contact_hertz_mindlin" (the library's file stem).
+std::string plugin_file_stem(const std::string& id);
+// Role bits as names: {"pair_force", "wall_force"}.
+std::vector<std::string> role_names(std::uint32_t roles);
 
 // A loaded library. Owned through shared_ptr so that every plugin object keeps
 // its library loaded for as long as the object lives.
@@ -86,7 +105,10 @@ class PluginRegistry {
   static std::vector<std::filesystem::path> default_search_path(const std::vector<std::filesystem::path>& extra);
 
   const std::vector<std::filesystem::path>& search_path() const { return search_path_; }
+  // Plugin libraries on the path, in search order (wrong-ABI ones included:
+  // loading those fails with the rebuild message).
   const std::vector<PluginFile>& files() const { return files_; }
+  const std::vector<IgnoredFile>& ignored_files() const { return ignored_; }
   bool has(const std::string& id) const;
   // Up to three known ids close to `id` (edit distance), best first.
   std::vector<std::string> suggestions(const std::string& id) const;
@@ -100,8 +122,12 @@ class PluginRegistry {
                                               const std::string& params_json, const LogSink* log);
 
  private:
+  // Index in files_ of the library for `id`, or files_.size().
+  std::size_t index_of(const std::string& id) const;
+
   std::vector<std::filesystem::path> search_path_;
   std::vector<PluginFile> files_;
+  std::vector<IgnoredFile> ignored_;
   std::vector<std::shared_ptr<const LoadedPlugin>> loaded_;
 };
 

@@ -1,0 +1,159 @@
+// SPDX-License-Identifier: MIT
+// Loading a run configuration: read, override, fill defaults, validate against
+// the kernel's and every plugin's schema, and report all problems at once.
+#include "config/config.hpp"
+
+#include <algorithm>
+#include <cerrno>
+#include <cstring>
+#include <fstream>
+#include <sstream>
+
+#include "config/json_text.hpp"
+#include "config/scene_checks.hpp"
+#include "config/schema_check.hpp"
+#include "config/suggest.hpp"
+#include "plugin_host/plugin_registry.hpp"
+
+extern const char granula_kernel_schema_json[];
+extern const char granula_default_scene_json[];
+
+namespace granula::kernel {
+
+using nlohmann::json;
+
+namespace {
+
+const SchemaResolver& kernel_resolver() {
+  static const SchemaResolver resolver(kernel_schema());
+  return resolver;
+}
+
+// Orders problems as the document reads: by pointer, numbers as numbers.
+bool pointer_less(const ConfigProblem& a, const ConfigProblem& b) {
+  const auto ta = pointer_tokens(a.pointer), tb = pointer_tokens(b.pointer);
+  for (std::size_t i = 0; i < std::min(ta.size(), tb.size()); ++i) {
+    if (ta[i] == tb[i]) continue;
+    const bool na = !ta[i].empty() && ta[i].find_first_not_of("0123456789") == std::string::npos && ta[i].size() < 10;
+    const bool nb = !tb[i].empty() && tb[i].find_first_not_of("0123456789") == std::string::npos && tb[i].size() < 10;
+    if (na && nb) return std::stoul(ta[i]) < std::stoul(tb[i]);
+    return ta[i] < tb[i];
+  }
+  return ta.size() < tb.size();
+}
+
+std::string unknown_plugin_message(const std::string& id, const PluginRegistry& registry) {
+  std::string text = "unknown plugin \"" + id + "\"";
+  if (const auto hint = did_you_mean(registry.suggestions(id)); !hint.empty()) return text + "; " + hint;
+  std::vector<std::string> ids;
+  for (const auto& f : registry.files()) ids.push_back(f.id);
+  if (!ids.empty()) return text + "; available: " + quoted_list(ids);
+  std::string dirs;
+  for (const auto& d : registry.search_path()) dirs += (dirs.empty() ? "" : ", ") + d.string();
+  return text + "; no plugins were found on the plugin path (" + (dirs.empty() ? "empty" : dirs) +
+         "); add a folder with --plugin-path or GRANULA_PLUGIN_PATH";
+}
+
+std::vector<ConfigProblem> check_pipeline(json& doc, PluginRegistry& registry) {
+  std::vector<ConfigProblem> problems;
+  if (!doc.is_object() || !doc.contains("pipeline") || !doc["pipeline"].is_array()) return problems;
+  json& pipeline = doc["pipeline"];
+  for (std::size_t i = 0; i < pipeline.size(); ++i) {
+    json& entry = pipeline[i];
+    if (!entry.is_object() || !entry.contains("plugin") || !entry["plugin"].is_string()) continue;
+    const std::string id = entry["plugin"].get<std::string>();
+    const std::string at = append_pointer("/pipeline", i);
+    if (!registry.has(id)) {
+      problems.push_back({at + "/plugin", unknown_plugin_message(id, registry)});
+      continue;
+    }
+    std::shared_ptr<const LoadedPlugin> plugin;
+    try {
+      plugin = registry.load(id);
+    } catch (const PluginError& e) {
+      problems.push_back({at + "/plugin", e.what()});
+      continue;
+    }
+    if (!entry.contains("params") || !entry["params"].is_object()) continue;  // the kernel schema said so
+    // The registry has compiled this schema once already; a failure here is unexpected but still reported.
+    try {
+      const SchemaResolver schema(plugin->schema());
+      fill_defaults(entry["params"], schema);
+      const auto found = check_against_schema(entry["params"], schema, {at + "/params", id});
+      problems.insert(problems.end(), found.begin(), found.end());
+    } catch (const std::exception& e) {
+      problems.push_back({at + "/plugin", "plugin " + id + " has an unusable schema: " + e.what()});
+    }
+  }
+  return problems;
+}
+
+}  // namespace
+
+ConfigError::ConfigError(std::string source, std::vector<ConfigProblem> problems)
+    : std::runtime_error(format_problems(source, problems)), source_(std::move(source)), problems_(std::move(problems)) {}
+
+std::string format_problems(const std::string& source, const std::vector<ConfigProblem>& problems) {
+  std::string text = "error: " + source + ": " + std::to_string(problems.size()) +
+                     (problems.size() == 1 ? " problem" : " problems");
+  for (const auto& p : problems) text += "\n  " + (p.pointer.empty() ? "" : p.pointer + ": ") + p.message;
+  return text;
+}
+
+const json& kernel_schema() {
+  static const json schema = json::parse(granula_kernel_schema_json);
+  return schema;
+}
+
+std::vector<ConfigProblem> validate_config(json& doc, PluginRegistry& registry) {
+  const SchemaResolver& kernel = kernel_resolver();
+  fill_defaults(doc, kernel);
+  fill_instance_names(doc);
+  auto problems = check_against_schema(doc, kernel, {"", ""});
+  const auto plugin_problems = check_pipeline(doc, registry);
+  problems.insert(problems.end(), plugin_problems.begin(), plugin_problems.end());
+  const auto scene_problems = check_scene_consistency(doc);
+  problems.insert(problems.end(), scene_problems.begin(), scene_problems.end());
+  std::stable_sort(problems.begin(), problems.end(), pointer_less);
+  return problems;
+}
+
+LoadedConfig load_config_json(json doc, const std::string& source_name, const std::filesystem::path& base_dir,
+                              const std::vector<ConfigOverride>& overrides, PluginRegistry& registry) {
+  // Empty sections first, so that --set can reach into a section the file leaves out.
+  fill_defaults(doc, kernel_resolver(), DefaultsMode::kContainersOnly);
+  auto problems = apply_overrides(doc, overrides);
+  const auto found = validate_config(doc, registry);
+  problems.insert(problems.end(), found.begin(), found.end());
+  if (!problems.empty()) {
+    std::stable_sort(problems.begin(), problems.end(), pointer_less);
+    throw ConfigError(source_name, std::move(problems));
+  }
+  return LoadedConfig{std::move(doc), source_name, base_dir};
+}
+
+LoadedConfig load_config(const std::filesystem::path& file, const std::vector<ConfigOverride>& overrides,
+                         PluginRegistry& registry) {
+  json doc = read_json_file(file, file.string());
+  std::error_code ec;
+  auto dir = std::filesystem::absolute(file, ec).parent_path();
+  return load_config_json(std::move(doc), file.string(), dir, overrides, registry);
+}
+
+LoadedConfig load_default_config(const std::vector<ConfigOverride>& overrides, PluginRegistry& registry) {
+  const std::string source = "<built-in default scene>";
+  return load_config_json(parse_json_text(granula_default_scene_json, source), source,
+                          std::filesystem::current_path(), overrides, registry);
+}
+
+json read_json_file(const std::filesystem::path& file, const std::string& source_name) {
+  std::ifstream in(file, std::ios::binary);
+  if (!in) {
+    throw ConfigError(source_name, {{"", std::string("cannot read the file: ") + std::strerror(errno)}});
+  }
+  std::ostringstream text;
+  text << in.rdbuf();
+  return parse_json_text(text.str(), source_name);
+}
+
+}  // namespace granula::kernel
