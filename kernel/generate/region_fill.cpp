@@ -45,8 +45,9 @@ void throw_overfill(const FillSpec& spec, std::size_t placed, const std::string&
   throw ParticleInputError(
       spec.where, 0,
       fmt::format("only {} of {} particles fit ({}); {} region volume {:.6g} m3, requested packing fraction {:.4g}; "
-                  "use a bigger region or fewer particles",
-                  placed, spec.count, why, region_kind(spec.region), volume, phi));
+                  "use a bigger region or fewer particles{}",
+                  placed, spec.count, why, region_kind(spec.region), volume, phi,
+                  spec.arrangement == Arrangement::kLattice ? " (or a smaller lattice gap)" : ""));
 }
 
 }  // namespace fill_detail

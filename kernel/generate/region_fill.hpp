@@ -30,8 +30,13 @@
 //
 // Throws ParticleInputError (source = spec.where, no line) when the count does
 // not fit, saying how many did, the region's volume and the packing fraction
-// requested; std::invalid_argument-derived problems in the spec (bad region,
-// radius <= 0, ...) are reported the same way.
+// requested, e.g.
+//   cfg.json: /particles/0: only 301 of 400 particles fit (random sequential
+//   addition found no free place for particle 302 in 10000 tries); box region
+//   volume 0.001 m3, requested packing fraction 0.41; use a bigger region or
+//   fewer particles
+// and likewise for a bad spec (max <= min, zero axis, radius <= 0, jitter
+// outside [0, 1], ...).
 #include <cstdint>
 #include <span>
 #include <string>

@@ -283,7 +283,14 @@ TEST(LatticeFill, SkipsSitesNearExistingParticles) {
     fill_region(spec, {existing.position, existing.radius});
     FAIL() << "expected an overfill error";
   } catch (const ParticleInputError& e) {
-    EXPECT_TRUE(contains(e.what(), std::to_string(free_sites) + " free sites of 252")) << e.what();
+    const std::string what = e.what();
+    EXPECT_TRUE(contains(what, "only " + std::to_string(free_sites) + " of " + std::to_string(free_sites + 1) +
+                                   " particles fit"))
+        << what;
+    EXPECT_TRUE(contains(what, std::to_string(free_sites) + " free sites of 252")) << what;
+    // Box 9.9 x 7.7 x 5.2.
+    EXPECT_TRUE(contains(what, "box region volume 396.396 m3")) << what;
+    EXPECT_TRUE(contains(what, "(or a smaller lattice gap)")) << what;
   }
 }
 

@@ -218,8 +218,9 @@ TEST(RandomFill, BadSpecsAreRefusedNamingTheEntry) {
 TEST(RandomFill, HundredThousandParticlesQuickly) {
   // The brief asks for 100k particles "well under a second" (packing fraction
   // 0.25 here; about 0.4 s of CPU on the development machine). The bound is on
-  // CPU time, so other jobs on a shared machine do not count, and is 3 s so
-  // that a debug build passes too; both times are printed.
+  // CPU time, so other jobs on a shared machine do not count: 2 s for an
+  // optimized build (5x the measured time, for slower machines), 20 s for a
+  // debug or sanitizer build (measured 3 s with ASan). Both times are printed.
   const double r = 1.0;
   const double edge = std::cbrt(100000 * sphere_volume(r) / 0.25);
   const auto start = std::chrono::steady_clock::now();
@@ -229,7 +230,11 @@ TEST(RandomFill, HundredThousandParticlesQuickly) {
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   ASSERT_EQ(p.size(), 100000u);
   std::printf("100000 particles at packing fraction 0.25: %.3f s CPU, %.3f s wall\n", cpu, wall);
-  EXPECT_LT(cpu, 3.0);
+#ifdef NDEBUG
+  EXPECT_LT(cpu, 2.0);
+#else
+  EXPECT_LT(cpu, 20.0);
+#endif
 }
 
 }  // namespace
