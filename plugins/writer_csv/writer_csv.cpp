@@ -14,7 +14,8 @@
 
 #include <fmt/format.h>
 
-#include "atomic_file.hpp"  // shared with writer.vtk (see CMakeLists.txt)
+#include "atomic_file.hpp"  // this and the other two: shared with writer.vtk (see CMakeLists.txt)
+#include "frame_schedule.hpp"
 #include "granula/granula.hpp"
 #include "granula/particle_csv.hpp"
 #include "output_path.hpp"
@@ -26,12 +27,13 @@ class WriterCsv final : public granula::Plugin {
   explicit WriterCsv(const granula::CreateArgs& args) : log_(args.log) {
     const nlohmann::json params = granula::parse_params(args);
     const auto mode = granula::param<std::string>(params, "mode");
-    every_ = granula::param<std::int64_t>(params, "every");
+    const auto every = granula::param<std::int64_t>(params, "every");
     subdirectory_ = granula::writer::checked_relative_path(granula::param<std::string>(params, "subdirectory"),
                                                             "subdirectory", true);
     file_name_ = granula::writer::checked_relative_path(granula::param<std::string>(params, "file"), "file", false);
     columns_ = granula::param<std::vector<std::string>>(params, "columns");
-    if (every_ < 1) throw std::invalid_argument(fmt::format("params/every: expected an integer >= 1, got {}", every_));
+    if (every < 1) throw std::invalid_argument(fmt::format("params/every: expected an integer >= 1, got {}", every));
+    schedule_ = granula::writer::FrameSchedule(every);
     if (mode == "particles") {
       observables_mode_ = false;
     } else if (mode == "observables") {
@@ -49,30 +51,35 @@ class WriterCsv final : public granula::Plugin {
   ~WriterCsv() override { close(); }
 
   void write(const granula::OutputContext& out) override {
-    // As writer.vtk: every k-th output time plus always the last one, never a
-    // frame twice.
-    if (out.frame == last_frame_) return;
-    if (out.frame % every_ != 0 && !out.final) return;
-    last_frame_ = out.frame;
+    const std::int32_t frame = schedule_.on_write(out);
+    if (frame != granula::writer::FrameSchedule::kSkip) write_frame(out, frame);
+  }
+
+  // The end state, unless it is already written (see frame_schedule.hpp).
+  void finish(const granula::OutputContext& out) override {
+    const std::int32_t frame = schedule_.on_finish(out);
+    if (frame != granula::writer::FrameSchedule::kSkip) write_frame(out, frame);
+    close();
+  }
+
+ private:
+  void write_frame(const granula::OutputContext& out, std::int32_t frame) {
     const std::filesystem::path root(out.output_dir ? out.output_dir : ".");
     if (observables_mode_) {
       write_observables(out, root);
     } else {
-      write_particles(out, root);
+      write_particles(out, root, frame);
     }
   }
 
-  void finish(const granula::OutputContext& /*out*/) override { close(); }
-
- private:
-  void write_particles(const granula::OutputContext& out, const std::filesystem::path& root) {
+  void write_particles(const granula::OutputContext& out, const std::filesystem::path& root, std::int32_t frame) {
     const std::filesystem::path dir = root / subdirectory_;
     if (!created_) {
       std::filesystem::create_directories(dir);
       created_ = true;
       log_.info("writing particle CSV files to {}", dir.string());
     }
-    granula::writer::AtomicFile file(dir / fmt::format("particles_{:06d}.csv", out.frame));
+    granula::writer::AtomicFile file(dir / fmt::format("particles_{:06d}.csv", frame));
     try {
       granula::write_particle_csv(file.get(), out);
     } catch (const std::runtime_error& e) {
@@ -137,11 +144,10 @@ class WriterCsv final : public granula::Plugin {
 
   granula::Log log_;
   bool observables_mode_ = false;
-  std::int64_t every_ = 1;
+  granula::writer::FrameSchedule schedule_{1};
   std::string subdirectory_;
   std::string file_name_;
   std::vector<std::string> columns_;
-  std::int64_t last_frame_ = -1;
   bool created_ = false;
   // Observables mode.
   std::filesystem::path path_;

@@ -8,10 +8,12 @@
 // and a DataArray's `offset` counts bytes from the first byte after the '_'
 // that opens the appended section.
 #include <bit>
+#include <charconv>
 #include <cstddef>
 #include <cstdint>
 #include <iterator>
 #include <string>
+#include <string_view>
 #include <utility>
 #include <vector>
 
@@ -89,19 +91,24 @@ inline std::string xml_escape(const std::string& text) {
 
 namespace detail {
 
-// Appends an array's values as text, one tuple per line; full precision so that
-// ascii and binary files hold the same numbers.
+// Appends an array's values as text, one tuple per line; doubles exactly as
+// printf's %.17g (std::to_chars: same bytes, several times faster), so ascii
+// and binary files hold the same numbers.
 inline void append_ascii(fmt::memory_buffer& buf, const DataArray& a) {
-  auto it = std::back_inserter(buf);
   const std::size_t n = a.tuples * static_cast<std::size_t>(a.components);
+  char text[40];
   for (std::size_t k = 0; k < n; ++k) {
-    const char sep = (k + 1) % static_cast<std::size_t>(a.components) == 0 ? '\n' : ' ';
+    std::to_chars_result r{};
     switch (a.type) {
-      case VtkType::kInt32: fmt::format_to(it, "{}{}", static_cast<const std::int32_t*>(a.data)[k], sep); break;
-      case VtkType::kInt64: fmt::format_to(it, "{}{}", static_cast<const std::int64_t*>(a.data)[k], sep); break;
-      case VtkType::kUInt64: fmt::format_to(it, "{}{}", static_cast<const std::uint64_t*>(a.data)[k], sep); break;
-      case VtkType::kFloat64: fmt::format_to(it, "{:.17g}{}", static_cast<const double*>(a.data)[k], sep); break;
+      case VtkType::kInt32: r = std::to_chars(text, text + 39, static_cast<const std::int32_t*>(a.data)[k]); break;
+      case VtkType::kInt64: r = std::to_chars(text, text + 39, static_cast<const std::int64_t*>(a.data)[k]); break;
+      case VtkType::kUInt64: r = std::to_chars(text, text + 39, static_cast<const std::uint64_t*>(a.data)[k]); break;
+      case VtkType::kFloat64:
+        r = std::to_chars(text, text + 39, static_cast<const double*>(a.data)[k], std::chars_format::general, 17);
+        break;
     }
+    *r.ptr++ = (k + 1) % static_cast<std::size_t>(a.components) == 0 ? '\n' : ' ';
+    buf.append(text, r.ptr);
   }
 }
 

@@ -10,6 +10,7 @@
 #include <fmt/format.h>
 
 #include "atomic_file.hpp"
+#include "frame_schedule.hpp"
 #include "granula/granula.hpp"
 #include "output_path.hpp"
 #include "vtp_format.hpp"
@@ -27,12 +28,13 @@ class WriterVtk final : public granula::Plugin {
  public:
   explicit WriterVtk(const granula::CreateArgs& args) : log_(args.log) {
     const nlohmann::json params = granula::parse_params(args);
-    every_ = granula::param<std::int64_t>(params, "every");
+    const auto every = granula::param<std::int64_t>(params, "every");
     walls_ = granula::param<bool>(params, "walls");
     const auto encoding = granula::param<std::string>(params, "encoding");
     subdirectory_ = granula::writer::checked_relative_path(granula::param<std::string>(params, "subdirectory"),
                                                             "subdirectory", true);
-    if (every_ < 1) throw std::invalid_argument(fmt::format("params/every: expected an integer >= 1, got {}", every_));
+    if (every < 1) throw std::invalid_argument(fmt::format("params/every: expected an integer >= 1, got {}", every));
+    schedule_ = granula::writer::FrameSchedule(every);
     if (encoding == "binary") {
       encoding_ = Encoding::kBinary;
     } else if (encoding == "ascii") {
@@ -43,33 +45,36 @@ class WriterVtk final : public granula::Plugin {
   }
 
   void write(const granula::OutputContext& out) override {
-    // The last output time is always written, whatever `every` says, so the
-    // final state is in the files; a frame is never written twice.
-    if (out.frame == last_frame_) return;
-    if (out.frame % every_ != 0 && !out.final) return;
-    last_frame_ = out.frame;
+    const std::int32_t frame = schedule_.on_write(out);
+    if (frame != granula::writer::FrameSchedule::kSkip) write_frame(out, frame);
+  }
+
+  // The end state, unless it is already written (see frame_schedule.hpp).
+  void finish(const granula::OutputContext& out) override {
+    const std::int32_t frame = schedule_.on_finish(out);
+    if (frame != granula::writer::FrameSchedule::kSkip) write_frame(out, frame);
+  }
+
+ private:
+  void write_frame(const granula::OutputContext& out, std::int32_t frame) {
     if (dir_.empty()) {
       dir_ = std::filesystem::path(out.output_dir ? out.output_dir : ".") / subdirectory_;
       std::filesystem::create_directories(dir_);
       log_.info("writing VTK files to {}", dir_.string());
     }
-    const std::string particles = fmt::format("particles_{:06d}.vtp", out.frame);
+    const std::string particles = fmt::format("particles_{:06d}.vtp", frame);
     write_particles(out, dir_ / particles);
     particle_frames_.push_back({out.time, particles});
     write_collection("particles.pvd", particle_frames_);
 
     if (walls_ && out.n_walls > 0) {
-      const std::string walls = fmt::format("walls_{:06d}.vtp", out.frame);
+      const std::string walls = fmt::format("walls_{:06d}.vtp", frame);
       write_walls(out, dir_ / walls);
       wall_frames_.push_back({out.time, walls});
       write_collection("walls.pvd", wall_frames_);
     }
   }
 
-  // Every file is complete when write() returns; nothing is left to close.
-  void finish(const granula::OutputContext& /*out*/) override {}
-
- private:
   void write_particles(const granula::OutputContext& out, const std::filesystem::path& path) {
     const granula::ParticleView& p = out.particles;
     const std::size_t n = p.size;
@@ -171,12 +176,11 @@ class WriterVtk final : public granula::Plugin {
   }
 
   granula::Log log_;
-  std::int64_t every_ = 1;
+  granula::writer::FrameSchedule schedule_{1};
   bool walls_ = true;
   Encoding encoding_ = Encoding::kBinary;
   std::string subdirectory_;
   std::filesystem::path dir_;
-  std::int64_t last_frame_ = -1;
   std::vector<CollectionEntry> particle_frames_;
   std::vector<CollectionEntry> wall_frames_;
   // Scratch kept between frames so that steady output allocates nothing.

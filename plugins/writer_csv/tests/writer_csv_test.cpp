@@ -83,8 +83,8 @@ TEST(WriterCsv, ParticleTablesRoundTripExactly) {
   auto writer = library().create(nlohmann::json::object());
   writer->write(data.context(0, 0.0, 0));
   data.advance();
-  writer->write(data.context(1, 0.01, 5000, true));
-  writer->finish(data.context(1, 0.01, 5000, true));
+  writer->write(data.context(1, 0.01, 5000));
+  writer->finish(data.context(2, 0.01, 5000, true));  // end state already written: nothing new
   check_particle_table(out_dir / "csv/particles_000000.csv", frame0);
   check_particle_table(out_dir / "csv/particles_000001.csv", data);
   std::vector<std::string> files;
@@ -104,8 +104,8 @@ TEST(WriterCsv, ObservablesSeriesHasAllColumnsByDefaultAndIsCompleteAfterEachRow
   EXPECT_EQ(read_csv(out_dir / "observables.csv").size(), 2u);
   data.advance();
   const double t1 = 0.1 + 0.2;
-  writer->write(data.context(1, t1, 18446744073709551615ull, true));
-  writer->finish(data.context(1, t1, 18446744073709551615ull, true));
+  writer->write(data.context(1, t1, 18446744073709551615ull));
+  writer->finish(data.context(2, t1, 18446744073709551615ull, true));
 
   const Table rows = read_csv(out_dir / "observables.csv");
   ASSERT_EQ(rows.size(), 3u);
@@ -131,12 +131,13 @@ TEST(WriterCsv, SelectedObservablesInTheGivenOrderEveryKthPlusTheLast) {
   std::vector<std::vector<double>> written;
   for (int frame = 0; frame <= 3; ++frame) {
     if (frame != 1) written.push_back(data.observable_values_);
-    writer->write(data.context(frame, 0.5 * frame, 100 * frame, frame == 3));
-    data.advance();
+    writer->write(data.context(frame, 0.5 * frame, 100 * frame));
+    if (frame < 3) data.advance();
   }
-  writer->finish(data.context(3, 1.5, 300, true));
+  // The kernel's finish(): next frame number, the end state (= frame 3's).
+  writer->finish(data.context(4, 1.5, 300, true));
   const Table rows = read_csv(out_dir / "series/liquid.csv");
-  ASSERT_EQ(rows.size(), 4u);  // header, frames 0, 2 and the final frame 3
+  ASSERT_EQ(rows.size(), 4u);  // header, frames 0, 2 and the end state
   EXPECT_EQ(rows[0], (std::vector<std::string>{"step", "time", "liquid_on_particles", "mean_speed"}));
   EXPECT_EQ(rows[1][0], "0");
   EXPECT_EQ(rows[2][0], "200");
@@ -145,6 +146,24 @@ TEST(WriterCsv, SelectedObservablesInTheGivenOrderEveryKthPlusTheLast) {
     EXPECT_TRUE(writer_test::same_bits(number(rows[1 + r][2]), written[r][2])) << r;
     EXPECT_TRUE(writer_test::same_bits(number(rows[1 + r][3]), written[r][0])) << r;
   }
+}
+
+// A run that ends between output times: finish() adds the end state.
+TEST(WriterCsv, EndStateBetweenOutputTimesIsWritten) {
+  const fs::path out_dir = writer_test::fresh_dir("csv_end_state");
+  SyntheticOutput data;
+  data.set_output_dir(out_dir);
+  auto tables = library().create(nlohmann::json::object());
+  auto series = library().create({{"mode", "observables"}});
+  for (auto* w : {tables.get(), series.get()}) w->write(data.context(0, 0.0, 0));
+  data.advance();
+  for (auto* w : {tables.get(), series.get()}) w->finish(data.context(1, 0.004, 2, true));
+  check_particle_table(out_dir / "csv/particles_000001.csv", data);
+  const Table rows = read_csv(out_dir / "observables.csv");
+  ASSERT_EQ(rows.size(), 3u);
+  EXPECT_EQ(rows[2][0], "2");
+  EXPECT_TRUE(writer_test::same_bits(number(rows[2][1]), 0.004));
+  EXPECT_TRUE(writer_test::same_bits(number(rows[2][2]), data.observable_values_[0]));
 }
 
 TEST(WriterCsv, UnknownObservableIsAnErrorListingTheAvailableNames) {

@@ -183,8 +183,10 @@ TEST_P(WriterVtkEncoding, TwoFramesRoundTripExactly) {
   // The collection is valid after every frame, in case the run stops here.
   EXPECT_EQ(collection(out_dir / "vtk/particles.pvd").size(), 1u);
   data.advance();
-  writer->write(data.context(1, t1, 150000, true));
-  writer->finish(data.context(1, t1, 150000, true));
+  writer->write(data.context(1, t1, 150000));
+  // As the kernel ends a run whose last step was an output time: finish() with
+  // the next frame number and the state already written adds nothing.
+  writer->finish(data.context(2, t1, 150000, true));
 
   check_particles(out_dir / "vtk/particles_000000.vtp", frame0, encoding);
   check_particles(out_dir / "vtk/particles_000001.vtp", data, encoding);
@@ -212,14 +214,19 @@ TEST_P(WriterVtkEncoding, TwoFramesRoundTripExactly) {
 
 INSTANTIATE_TEST_SUITE_P(Encodings, WriterVtkEncoding, ::testing::Values("binary", "ascii"));
 
-TEST(WriterVtk, EveryKthFramePlusTheFinalOne) {
+// The kernel's sequence: write() for frames 0..4, then finish() with frame 5
+// and the end state. The end state is frame 4's (skipped by every = 3), so it
+// is written under frame 4's number.
+TEST(WriterVtk, EveryKthFramePlusTheEndState) {
   const fs::path out_dir = writer_test::fresh_dir("vtk_every");
   SyntheticOutput data;
   data.set_output_dir(out_dir);
   auto writer = library().create({{"every", 3}, {"walls", false}, {"subdirectory", "paraview/run1"}});
-  for (int frame = 0; frame <= 4; ++frame) writer->write(data.context(frame, 0.01 * frame, frame, frame == 4));
-  writer->write(data.context(4, 0.04, 4, true));  // a repeated call for the same frame adds nothing
-  writer->finish(data.context(4, 0.04, 4, true));
+  for (int frame = 0; frame <= 4; ++frame) {
+    writer->write(data.context(frame, 0.01 * frame, 10 * frame));
+    if (frame == 3) writer->write(data.context(3, 0.03, 30));  // a repeated call adds nothing
+  }
+  writer->finish(data.context(5, 0.04, 40, true));
   const fs::path dir = out_dir / "paraview/run1";
   EXPECT_EQ(files_in(dir), (std::vector<std::string>{"particles.pvd", "particles_000000.vtp", "particles_000003.vtp",
                                                      "particles_000004.vtp"}));
@@ -227,6 +234,27 @@ TEST(WriterVtk, EveryKthFramePlusTheFinalOne) {
   ASSERT_EQ(entries.size(), 3u);
   EXPECT_EQ(entries[2].first, "particles_000004.vtp");
   EXPECT_TRUE(writer_test::same_bits(entries[1].second, 0.01 * 3));
+  EXPECT_TRUE(writer_test::same_bits(entries[2].second, 0.04));
+}
+
+// A run that ends between output times: finish() writes the end state as a new
+// frame, with its own time, walls included.
+TEST(WriterVtk, EndStateBetweenOutputTimesIsANewFrame) {
+  const fs::path out_dir = writer_test::fresh_dir("vtk_end_state");
+  SyntheticOutput data;
+  data.set_output_dir(out_dir);
+  auto writer = library().create({{"every", 2}});
+  for (int frame = 0; frame <= 2; ++frame) writer->write(data.context(frame, 0.01 * frame, 10 * frame));
+  data.advance();
+  writer->finish(data.context(3, 0.025, 25, true));
+  check_particles(out_dir / "vtk/particles_000003.vtp", data, "binary");
+  check_walls(out_dir / "vtk/walls_000003.vtp", data, "binary");
+  const auto entries = collection(out_dir / "vtk/particles.pvd");
+  ASSERT_EQ(entries.size(), 3u);  // frames 0, 2 and the end state
+  EXPECT_EQ(entries[1].first, "particles_000002.vtp");
+  EXPECT_EQ(entries[2].first, "particles_000003.vtp");
+  EXPECT_TRUE(writer_test::same_bits(entries[2].second, 0.025));
+  EXPECT_EQ(collection(out_dir / "vtk/walls.pvd").size(), 3u);
 }
 
 TEST(WriterVtk, NoWallFilesWithoutWallsAndEmptySubdirectoryIsTheOutputFolder) {
