@@ -102,6 +102,9 @@ class WriterVtk final : public granula::Plugin {
     // Force and torque as the last step accumulated them; optional in the view.
     if (p.force) pd.push_back({"force", VtkType::kFloat64, 3, p.force, n});
     if (p.torque) pd.push_back({"torque", VtkType::kFloat64, 3, p.torque, n});
+    if ((out.n_particle_scalars > 0 && !p.scalar_fields) || (out.n_particle_vec3 > 0 && !p.vec3_fields)) {
+      throw std::invalid_argument("writer.vtk: the OutputContext names particle fields but holds no field arrays");
+    }
     for (std::int32_t f = 0; f < out.n_particle_scalars; ++f) {
       pd.push_back({out.particle_scalar_names[f], VtkType::kFloat64, 1, p.scalar_fields[f], n});
     }
@@ -139,6 +142,9 @@ class WriterVtk final : public granula::Plugin {
     }
     const std::size_t n_cells = offsets_.size();
     // Wall-element fields are per element; a triangle shows its element's value.
+    if (out.n_wall_scalars > 0 && !out.wall_elements.scalar_fields) {
+      throw std::invalid_argument("writer.vtk: the OutputContext names wall fields but holds no field arrays");
+    }
     cell_fields_.resize(static_cast<std::size_t>(out.n_wall_scalars));
     for (std::int32_t f = 0; f < out.n_wall_scalars; ++f) {
       std::vector<double>& values = cell_fields_[static_cast<std::size_t>(f)];
