@@ -215,9 +215,8 @@ int show_plugin(PluginRegistry& registry, const std::string& id) {
             << "  " << (d.summary ? d.summary : "") << "\n"
             << "roles: " << joined(granula::kernel::role_names(d.roles), ", ") << "\n"
             << "file:  " << plugin->path().string() << "\n\nparameters:\n";
-  const granula::kernel::SchemaResolver schema(plugin->schema());
   std::vector<std::vector<std::string>> table{{"KEY", "TYPE", "UNIT", "DEFAULT", "RANGE", "DESCRIPTION"}};
-  for (const auto& r : granula::kernel::parameter_rows(schema)) {
+  for (const auto& r : granula::kernel::parameter_rows(plugin->schema_resolver())) {
     table.push_back({r.key, r.type, r.unit, r.default_text, r.range, r.description});
   }
   if (table.size() == 1) {

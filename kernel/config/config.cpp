@@ -34,9 +34,7 @@ bool pointer_less(const ConfigProblem& a, const ConfigProblem& b) {
   const auto ta = pointer_tokens(a.pointer), tb = pointer_tokens(b.pointer);
   for (std::size_t i = 0; i < std::min(ta.size(), tb.size()); ++i) {
     if (ta[i] == tb[i]) continue;
-    const bool na = !ta[i].empty() && ta[i].find_first_not_of("0123456789") == std::string::npos && ta[i].size() < 10;
-    const bool nb = !tb[i].empty() && tb[i].find_first_not_of("0123456789") == std::string::npos && tb[i].size() < 10;
-    if (na && nb) return std::stoul(ta[i]) < std::stoul(tb[i]);
+    if (is_array_index(ta[i]) && is_array_index(tb[i])) return std::stoul(ta[i]) < std::stoul(tb[i]);
     return ta[i] < tb[i];
   }
   return ta.size() < tb.size();
@@ -63,7 +61,12 @@ std::vector<ConfigProblem> check_pipeline(json& doc, PluginRegistry& registry) {
     if (!entry.is_object() || !entry.contains("plugin") || !entry["plugin"].is_string()) continue;
     const std::string id = entry["plugin"].get<std::string>();
     const std::string at = append_pointer("/pipeline", i);
-    if (!registry.has(id)) {
+    // A .so of that name which is no plugin gets the registry's own message.
+    const auto& ignored = registry.ignored_files();
+    const bool not_a_plugin = std::any_of(ignored.begin(), ignored.end(), [&](const IgnoredFile& f) {
+      return f.path.filename() == plugin_file_stem(id) + ".so";
+    });
+    if (!registry.has(id) && !not_a_plugin) {
       problems.push_back({at + "/plugin", unknown_plugin_message(id, registry)});
       continue;
     }
@@ -75,15 +78,10 @@ std::vector<ConfigProblem> check_pipeline(json& doc, PluginRegistry& registry) {
       continue;
     }
     if (!entry.contains("params") || !entry["params"].is_object()) continue;  // the kernel schema said so
-    // The registry has compiled this schema once already; a failure here is unexpected but still reported.
-    try {
-      const SchemaResolver schema(plugin->schema());
-      fill_defaults(entry["params"], schema);
-      const auto found = check_against_schema(entry["params"], schema, {at + "/params", id});
-      problems.insert(problems.end(), found.begin(), found.end());
-    } catch (const std::exception& e) {
-      problems.push_back({at + "/plugin", "plugin " + id + " has an unusable schema: " + e.what()});
-    }
+    const SchemaResolver& schema = plugin->schema_resolver();
+    fill_defaults(entry["params"], schema);
+    const auto found = check_against_schema(entry["params"], schema, {at + "/params", id});
+    problems.insert(problems.end(), found.begin(), found.end());
   }
   return problems;
 }

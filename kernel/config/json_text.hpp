@@ -48,6 +48,11 @@ inline std::string pointer_from_context(const std::vector<std::string>& context)
   return pointer;
 }
 
+// A pointer token that indexes an array ("0", "12"; short enough for stoul).
+inline bool is_array_index(const std::string& token) {
+  return !token.empty() && token.size() < 10 && token.find_first_not_of("0123456789") == std::string::npos;
+}
+
 // The reference tokens of a pointer, unescaped ("/a~1b/0" -> {"a/b", "0"}).
 inline std::vector<std::string> pointer_tokens(const std::string& pointer) {
   std::vector<std::string> tokens;

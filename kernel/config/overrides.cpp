@@ -1,6 +1,5 @@
 // SPDX-License-Identifier: MIT
 // --set /json/pointer=value: command-line overrides of a config.
-#include <algorithm>
 #include <stdexcept>
 
 #include "config/config.hpp"
@@ -12,10 +11,6 @@ namespace granula::kernel {
 using nlohmann::json;
 
 namespace {
-
-bool is_index(const std::string& token) {
-  return !token.empty() && token.size() < 10 && std::all_of(token.begin(), token.end(), [](char c) { return c >= '0' && c <= '9'; });
-}
 
 std::string kind_of(const json& v) {
   if (v.is_number()) return "a number";
@@ -84,7 +79,7 @@ std::vector<ConfigProblem> apply_overrides(json& doc, const std::vector<ConfigOv
       const std::string next = append_pointer(place, t);
       if (cur->is_object() && cur->contains(t)) {
         cur = &(*cur)[t];
-      } else if (cur->is_array() && is_index(t) && std::stoul(t) < cur->size()) {
+      } else if (cur->is_array() && is_array_index(t) && std::stoul(t) < cur->size()) {
         cur = &(*cur)[std::stoul(t)];
       } else if (cur->is_object() || cur->is_array()) {
         problems.push_back({o.pointer, missing_message(next, *cur, place, t)});
@@ -101,9 +96,9 @@ std::vector<ConfigProblem> apply_overrides(json& doc, const std::vector<ConfigOv
     const json value = parse_value(o.value);
     if (cur->is_object()) {
       (*cur)[last] = value;
-    } else if (cur->is_array() && (last == "-" || (is_index(last) && std::stoul(last) == cur->size()))) {
+    } else if (cur->is_array() && (last == "-" || (is_array_index(last) && std::stoul(last) == cur->size()))) {
       cur->push_back(value);
-    } else if (cur->is_array() && is_index(last) && std::stoul(last) < cur->size()) {
+    } else if (cur->is_array() && is_array_index(last) && std::stoul(last) < cur->size()) {
       (*cur)[std::stoul(last)] = value;
     } else if (cur->is_array()) {
       problems.push_back({o.pointer, "cannot set: " + append_pointer(place, last) + " is not an index of " +

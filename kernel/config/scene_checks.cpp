@@ -14,13 +14,8 @@ using nlohmann::json;
 
 namespace {
 
-// "/materials"; built by append, since "/" + std::string(...) trips a g++ 12
-// -Wrestrict false positive at -O3.
-std::string section_pointer(const char* section) {
-  std::string p = "/";
-  p += section;
-  return p;
-}
+// "/materials"
+std::string section_pointer(const char* section) { return append_pointer(std::string(), section); }
 
 const json* array_at(const json& doc, const char* key) {
   const auto it = doc.find(key);

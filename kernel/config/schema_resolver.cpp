@@ -110,9 +110,7 @@ const json* SchemaResolver::follow_ref(const json& schema) const {
   for (const auto& token : pointer_tokens(text.substr(1))) {
     if (target->is_object() && target->contains(token)) {
       target = &(*target)[token];
-    } else if (target->is_array() && !token.empty() &&
-               std::all_of(token.begin(), token.end(), [](char c) { return c >= '0' && c <= '9'; }) &&
-               std::stoul(token) < target->size()) {
+    } else if (target->is_array() && is_array_index(token) && std::stoul(token) < target->size()) {
       target = &(*target)[std::stoul(token)];
     } else {
       return nullptr;
@@ -201,8 +199,7 @@ SchemaList SchemaResolver::at(const json& doc, const std::string& pointer) const
       if (!value->contains(token)) return schemas;
       value = &(*value)[token];
     } else if (value->is_array()) {
-      const bool digits = !token.empty() && std::all_of(token.begin(), token.end(), [](char c) { return c >= '0' && c <= '9'; });
-      if (!digits) return {};
+      if (!is_array_index(token)) return {};
       const std::size_t index = std::stoul(token);
       schemas = item(expanded, index);
       if (index >= value->size()) return schemas;

@@ -43,10 +43,10 @@ LoadedPlugin::LoadedPlugin(std::filesystem::path path, std::shared_ptr<boost::dl
   } catch (const nlohmann::json::parse_error& e) {
     throw PluginError(who + ": its schema is not valid JSON: " + e.what());
   }
-  // Compile it once here, so that a broken schema is the plugin's error, not
-  // a confusing problem in the user's config.
+  // Compiled here, so that a broken schema is the plugin's error, not a
+  // confusing problem in the user's config.
   try {
-    const SchemaResolver check(schema_);
+    resolver_ = std::make_unique<const SchemaResolver>(schema_);
   } catch (const std::exception& e) {
     throw PluginError(who + ": its schema is unusable: " + e.what());
   }

@@ -27,6 +27,8 @@ namespace boost::dll { class shared_library; }
 
 namespace granula::kernel {
 
+class SchemaResolver;
+
 class PluginError : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;
@@ -67,6 +69,8 @@ class LoadedPlugin {
   const Descriptor& descriptor() const { return *descriptor_; }
   const std::filesystem::path& path() const { return path_; }
   const nlohmann::json& schema() const { return schema_; }
+  // The schema compiled once, for validating params and filling their defaults.
+  const SchemaResolver& schema_resolver() const { return *resolver_; }
   std::string id() const { return descriptor_->id; }
 
  private:
@@ -74,6 +78,7 @@ class LoadedPlugin {
   std::shared_ptr<boost::dll::shared_library> library_;
   const Descriptor* descriptor_;
   nlohmann::json schema_;
+  std::unique_ptr<const SchemaResolver> resolver_;
 };
 
 // One plugin object; destroys it through its own library's destroy function

@@ -199,21 +199,25 @@ TEST_F(Registry, ConfigReportsARefusedPluginAtItsPipelineEntry) {
   fs::remove(GRANULA_TEST_LOAD_MARKER);
   put("a", "test_fake_abi0.so", "test_old_abi.so");
   put("a", "test_dummy.so", "test_dummy.so");
+  put("a", "test_not_a_plugin.so", "test_plain.so");
   PluginRegistry registry({dir("a")});
   nlohmann::json doc = nlohmann::json::parse(R"({
     "time": { "dt": 1e-5, "steps": 10 }, "domain": { "min": [0, 0, 0], "max": [1, 1, 1] },
     "output": { "interval": 1e-3 }, "materials": [ { "name": "m", "density": 1000 } ],
     "species": [ { "name": "s", "material": "m", "radius": 0.01 } ],
-    "pipeline": [ { "plugin": "test.dummy", "params": { "rnge": 1 } }, { "plugin": "test.old_abi" } ] })");
+    "pipeline": [ { "plugin": "test.dummy", "params": { "rnge": 1 } }, { "plugin": "test.old_abi" },
+                  { "plugin": "test.plain" } ] })");
   try {
     load_config_json(doc, "scene.json", ".", {}, registry);
     FAIL() << "no error";
   } catch (const ConfigError& e) {
-    ASSERT_EQ(e.problems().size(), 2u) << e.what();
+    ASSERT_EQ(e.problems().size(), 3u) << e.what();
     EXPECT_EQ(e.problems()[0].pointer, "/pipeline/0/params/rnge");
     EXPECT_EQ(e.problems()[0].message, "unknown key for test.dummy; did you mean \"range\"?");
     EXPECT_EQ(e.problems()[1].pointer, "/pipeline/1/plugin");
     EXPECT_NE(e.problems()[1].message.find("built for plugin ABI 0"), std::string::npos) << e.what();
+    EXPECT_EQ(e.problems()[2].pointer, "/pipeline/2/plugin");
+    EXPECT_NE(e.problems()[2].message.find("test_plain.so is not a granula plugin"), std::string::npos) << e.what();
   }
   EXPECT_FALSE(fs::exists(GRANULA_TEST_LOAD_MARKER));
 }
