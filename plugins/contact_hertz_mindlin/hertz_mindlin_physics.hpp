@@ -25,13 +25,16 @@ enum class Damping {
 //   k      = kn_factor a             secant stiffness, F_el = k delta = (4/3) E* sqrt(R*) delta^{3/2}
 //   eta_n  = damp_n sqrt(m* k)       Tsuji: 2 alpha sqrt(m* (4/3)E* sqrt(R*)) delta^{1/4}
 //   k_t    = kt_factor a             Mindlin: 8 G* a
-//   eta_t  = damp_t sqrt(m* k_t)
+//   eta_t  = damp_t sqrt(m* k_t)    = damp_t sqrt(kt_factor/kn_factor) sqrt(m* k)
 //   F_n    = max(F_el + eta_n v_n, min_force)
+// k_t/k is a constant of the material pair, so eta_t reuses sqrt(m* k):
+// one square root per contact less.
 struct HertzCoefficients {
   double kn_factor = 0.0;  // (4/3) E*
   double kt_factor = 0.0;  // 8 G*
   double damp_n = 0.0;
   double damp_t = 0.0;
+  double damp_t_per_k = 0.0;  // damp_t sqrt(kt_factor/kn_factor): eta_t = this sqrt(m* k)
   double min_force = 0.0;  // 0: clipped; -inf: the contact may pull
   double mu = 0.0;         // sliding friction
   double mu_r = 0.0;       // rolling friction
@@ -63,6 +66,7 @@ inline HertzCoefficients hertz_coefficients(double e_star, double g_star, Dampin
     c.zeta_n = -std::sqrt(5.0 / 6.0) * beta;
     c.zeta_t = -std::sqrt(5.0 / 6.0) * beta * std::sqrt(contact::kSphereTangentialMassFactor);
   }
+  c.damp_t_per_k = c.damp_t * std::sqrt(c.kt_factor / c.kn_factor);
   c.min_force = clipped ? 0.0 : -std::numeric_limits<double>::infinity();
   c.mu = friction;
   c.mu_r = rolling_friction;
@@ -76,13 +80,14 @@ struct HertzLaw {
     const double a = std::sqrt(r_eff * delta);
     const double k = c.kn_factor * a;
     const double elastic = k * delta;  // Eq. 6, Hertz
-    const double eta_n = c.damp_n * std::sqrt(m_eff * k);
+    const double sqrt_mk = std::sqrt(m_eff * k);
+    const double eta_n = c.damp_n * sqrt_mk;
     contact::NormalResult r;
     r.force = std::fmax(elastic + eta_n * v_n, c.min_force);
     r.elastic = elastic;
     r.k_normal = 1.5 * k;  // dF_el/d delta
     r.k_t = c.kt_factor * a;  // Mindlin no-slip
-    r.eta_t = c.damp_t * std::sqrt(m_eff * r.k_t);
+    r.eta_t = c.damp_t_per_k * sqrt_mk;  // = damp_t sqrt(m* k_t)
     return r;
   }
 };
