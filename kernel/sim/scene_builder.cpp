@@ -173,7 +173,7 @@ ParticleRecords read_particle_entry(const LoadedConfig& config, std::size_t k, c
     CsvReadOptions opt;
     opt.species_names = species_names;
     opt.default_species = species;
-    opt.default_radius = sp.min_radius == sp.max_radius ? sp.max_radius : 0.0;
+    if (sp.min_radius == sp.max_radius) opt.default_radius = sp.max_radius;
     opt.allowed_fields = field_names;
     opt.first_id = so_far.next_id();
     return read_particle_csv(file, opt);
@@ -182,6 +182,17 @@ ParticleRecords read_particle_entry(const LoadedConfig& config, std::size_t k, c
   opt.species = species;
   opt.first_id = so_far.next_id();
   LammpsData data = read_lammps_data(file, opt);
+  // The file carries a density per atom; the mass comes from the species'
+  // material, so the two must agree rather than one silently winning.
+  const double rho = table.materials[static_cast<std::size_t>(sp.material)].density;
+  for (std::size_t p = 0; p < data.density.size(); ++p)
+    if (std::abs(data.density[p] - rho) > 1e-9 * rho)
+      throw SceneError(fmt::format("{}: atom {} of {} has density {} but species '{}' uses material density {}",
+                                   where(config, ptr), data.particles.id[p], file.string(), data.density[p], sp.name, rho));
+  if (e.contains("velocity")) {
+    const Vec3 v = vec3(e.at("velocity"));
+    for (auto& vel : data.particles.velocity) vel = v;
+  }
   return std::move(data.particles);
 }
 

@@ -116,7 +116,7 @@ class Simulation {
   // Storage behind an OutputContext (names and wall surfaces).
   struct OutputView {
     OutputContext context;
-    std::vector<const char*> scalar_names, vec3_names, wall_scalar_names, observable_names;
+    std::vector<const char*> species_names, scalar_names, vec3_names, wall_scalar_names, observable_names;
     std::vector<WallSurfaceView> surfaces;
   };
   OutputView output_view(std::int32_t frame, bool final);

@@ -8,6 +8,7 @@
 #include <spdlog/spdlog.h>
 
 #include "sim/simulation.hpp"
+#include "sim/simulation_interfaces.hpp"
 
 namespace granula::kernel {
 

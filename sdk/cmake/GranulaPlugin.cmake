@@ -8,9 +8,9 @@
 #   - install: <prefix>/lib/granula/plugins, where the granula executable looks.
 include_guard(GLOBAL)
 
-set(GRANULA_PLUGIN_CMAKE_DIR "${CMAKE_CURRENT_LIST_DIR}")
-
 function(granula_add_plugin target)
+  # The folder of this file, wherever the function is called from.
+  set(GRANULA_PLUGIN_CMAKE_DIR "${CMAKE_CURRENT_FUNCTION_LIST_DIR}")
   cmake_parse_arguments(ARG "" "SCHEMA" "SOURCES" ${ARGN})
   if(NOT ARG_SOURCES)
     message(FATAL_ERROR "granula_add_plugin(${target}): SOURCES is required")

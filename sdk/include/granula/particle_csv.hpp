@@ -6,7 +6,7 @@
 //
 // Columns: id,species,x,y,z,vx,vy,vz,wx,wy,wz,radius,mass, then every registered
 // scalar field by name, then every vec3 field as <name>_x,<name>_y,<name>_z.
-// species is the species index (OutputContext carries no species names).
+// species is the species' name (its index where OutputContext has no names).
 // Floating-point values are written with 17 significant digits (as printf's or
 // fmt's %.17g / {:.17g}), which round-trips every double exactly through strtod.
 #include <cerrno>
@@ -108,10 +108,22 @@ inline void write_particle_csv(std::FILE* file, const OutputContext& out) {
       q = detail::particle_csv_double(q, v[k]);
     }
   };
+  // The species column holds the species' name (what the particle CSV reader
+  // takes back), or its index where the context carries no names.
+  const auto species_cell = [&out](char* at, std::int32_t s) {
+    if (out.species_names && s >= 0 && s < out.n_species) {
+      const std::size_t len = std::strlen(out.species_names[s]);
+      if (len < detail::kParticleCsvMaxValue) {
+        std::memcpy(at, out.species_names[s], len);
+        return at + len;
+      }
+    }
+    return detail::particle_csv_int(at, s);
+  };
   for (std::size_t i = 0; i < p.size; ++i) {
     q = detail::particle_csv_int(q, p.id[i]);
     *q++ = ',';
-    q = detail::particle_csv_int(q, p.species[i]);
+    q = species_cell(q, p.species[i]);
     vec3(p.position[i]);
     vec3(p.velocity[i]);
     vec3(p.angular_velocity[i]);

@@ -144,6 +144,8 @@ struct OutputContext {
   bool final = false;      // the last call of the run
   const char* output_dir = nullptr;
   ParticleView particles;
+  const char* const* species_names = nullptr;  // by species index
+  std::int32_t n_species = 0;
   const char* const* particle_scalar_names = nullptr;  // by ParticleScalarId::index
   std::int32_t n_particle_scalars = 0;
   const char* const* particle_vec3_names = nullptr;

@@ -1,0 +1,186 @@
+#!/usr/bin/env python3
+# SPDX-License-Identifier: MIT
+"""granula against LIGGGHTS 3.8.0 on the peer scenes of shared/bench, side by side.
+
+Usage: bench/run_bench.py [--scenes rot,box8139,box32556,box130224] [--threads 1,2]
+                          [--repeats 3] [--variants peer,default] [--quick]
+
+For each scene and thread count it alternates granula and LIGGGHTS runs (several
+repetitions, medians), checks that both did the same physics (particle count,
+kinetic energy, contacts per particle at the end of the timed window), and
+prints and writes a table of particle-steps per second, the ratio
+granula/LIGGGHTS and peak memory to bench/results/ (CSV and Markdown).
+Scene files come from shared/bench/scenes/gen_scene.py, the LIGGGHTS decks from
+shared/bench/liggghts/ (read in place, never copied here).
+"""
+import argparse, csv, json, os, re, shutil, statistics, subprocess, sys, tempfile, time
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+ROOT = os.path.dirname(HERE)
+SHARED = os.path.join(os.path.dirname(ROOT), "shared", "bench")
+GRANULA = os.path.join(ROOT, "build", "bin", "granula")
+SCENES = os.path.join(HERE, "scenes")
+RESULTS = os.path.join(HERE, "results")
+
+BOX_M = {8139: 30, 32556: 60, 130224: 120}
+D = 4.2e-3
+
+
+def sh(cmd, **kw):
+    return subprocess.run(cmd, check=True, text=True, capture_output=True, **kw)
+
+
+def ensure_tools():
+    if not os.path.exists(GRANULA):
+        print("building granula ...", flush=True)
+        subprocess.run([os.path.join(ROOT, "scripts", "build.sh")], check=True)
+    if shutil.which("liggghts") is None:
+        print("installing LIGGGHTS (Debian package liggghts) ...", flush=True)
+        prefix = [] if os.geteuid() == 0 else ["sudo"]
+        subprocess.run(prefix + ["apt-get", "update", "-qq"], check=True)
+        subprocess.run(prefix + ["apt-get", "install", "-y", "-qq", "--no-install-recommends", "liggghts"], check=True,
+                       env=dict(os.environ, DEBIAN_FRONTEND="noninteractive"))
+    if not os.path.exists(os.path.join(SCENES, "rot_8139.data")):
+        sh([sys.executable, os.path.join(SHARED, "scenes", "gen_scene.py"), SCENES])
+
+
+def peak_rss_mib(usage_file):
+    with open(usage_file) as f:
+        for line in f:
+            if "Maximum resident set size" in line:
+                return int(line.split(":")[1]) / 1024.0
+    return float("nan")
+
+
+def granula_config(scene, variant, work):
+    """Writes the granula config of a scene; returns its path."""
+    if scene == "rot":
+        cfg = json.load(open(os.path.join(HERE, "rotating_plate.json")))
+    else:
+        n = int(scene[3:])
+        cfg = json.load(open(os.path.join(HERE, "box.json")))
+        L = float(open(os.path.join(SCENES, f"box_{n}.L")).read())
+        cfg["domain"] = {"min": [-0.001, -0.001, -0.001], "max": [L + 0.001, L + 0.001, 0.101]}
+        for w in cfg["walls"]:
+            if w["name"] == "x1":
+                w["point"] = [L, 0, 0]
+            if w["name"] == "y1":
+                w["point"] = [0, L, 0]
+        cfg["particles"][0]["file"] = f"scenes/box_{n}.data"
+    for w in cfg["walls"]:
+        if "file" in w:
+            w["file"] = os.path.join(HERE, w["file"])
+    for p in cfg["particles"]:
+        p["file"] = os.path.join(HERE, p["file"])
+    if variant == "default":
+        # granula's own defaults: exact-restitution Tsuji damping, length-preserving spring rotation.
+        for e in cfg["pipeline"]:
+            if e["plugin"] == "contact.hertz_mindlin":
+                e["params"].pop("damping", None)
+                e["params"].pop("tangential_spring", None)
+    if variant == "analytic_disc" and scene == "rot":
+        for w in cfg["walls"]:
+            if w["name"] == "plate":
+                w.clear()
+                w.update({"name": "plate", "type": "disc", "center": [0, 0, 0], "normal": [0, 0, 1], "radius": 0.155,
+                          "material": "pellet",
+                          "motion": {"rotation": {"axis_point": [0, 0, 0], "axis": [0, 0, 1], "rpm": 300}}})
+    path = os.path.join(work, f"{scene}_{variant}.json")
+    json.dump(cfg, open(path, "w"), indent=1)
+    return path
+
+
+def run_granula(scene, variant, threads, work):
+    cfg = granula_config(scene, variant, work)
+    out = os.path.join(work, f"g_{scene}_{variant}_{threads}")
+    shutil.rmtree(out, ignore_errors=True)
+    usage = out + ".usage"
+    sh(["/usr/bin/time", "-v", "-o", usage, GRANULA, "run", cfg, "--out", out, "--threads", str(threads), "--quiet"])
+    s = json.load(open(os.path.join(out, "summary.json")))
+    rows = list(csv.DictReader(open(os.path.join(out, "timeseries.csv"))))
+    last = rows[-1]
+    n = float(last["n_particles"])
+    return {"rate": s["particle_steps_per_s"] / 1e6, "rss": peak_rss_mib(usage), "n": int(n),
+            "ke": float(last["kinetic_energy"]), "cpp": 2.0 * float(last["n_contacts"]) / n,
+            "rebuilds": s["neighbor_rebuilds"], "wall_rebuilds": s["wall_candidate_rebuilds"]}
+
+
+def run_liggghts(scene, ranks, work):
+    deck = os.path.join(SHARED, "liggghts", "in.rotplate" if scene == "rot" else "in.box")
+    args = ["liggghts", "-in", deck, "-var", "scn", SCENES, "-log", "none"]
+    if scene != "rot":
+        args += ["-var", "N", scene[3:]]
+    if ranks > 1:
+        args = ["mpirun", "--allow-run-as-root", "--oversubscribe", "-np", str(ranks)] + args
+    usage = os.path.join(work, f"l_{scene}_{ranks}.usage")
+    env = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1",
+               OMPI_MCA_btl_vader_single_copy_mechanism="none")
+    p = sh(["/usr/bin/time", "-v", "-o", usage] + args, cwd=os.path.join(SHARED), env=env)
+    text = p.stdout
+    timed = text.split("BENCH_START", 1)[1]
+    m = re.search(r"Loop time of ([0-9.eE+-]+) on (\d+) procs for (\d+) steps with (\d+) atoms", timed)
+    loop, steps, atoms = float(m.group(1)), int(m.group(3)), int(m.group(4))
+    # last thermo row of the timed run: step atoms ke ... c_cn
+    thermo = [l.split() for l in timed.splitlines() if re.match(r"^\s*\d+\s+\d+\s", l)]
+    last = thermo[-1]
+    return {"rate": steps * atoms / loop / 1e6, "rss": peak_rss_mib(usage), "n": int(last[1]),
+            "ke": float(last[2]), "cpp": float(last[-1])}
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--scenes", default="rot,box8139,box32556,box130224")
+    ap.add_argument("--threads", default="1,2")
+    ap.add_argument("--repeats", type=int, default=3)
+    ap.add_argument("--variants", default="peer,default", help="granula variants: peer, default, analytic_disc")
+    args = ap.parse_args()
+    ensure_tools()
+    os.makedirs(RESULTS, exist_ok=True)
+    work = tempfile.mkdtemp(prefix="granula_bench_")
+    rows = []
+    for scene in args.scenes.split(","):
+        for threads in [int(t) for t in args.threads.split(",")]:
+            samples = {"liggghts": []}
+            variants = args.variants.split(",")
+            if scene != "rot":
+                variants = [v for v in variants if v != "analytic_disc"]
+            for v in variants:
+                samples[v] = []
+            for rep in range(args.repeats):
+                # alternate the codes so that drift of the shared machine hits both alike
+                for code in (["liggghts"] + variants) if rep % 2 == 0 else (variants + ["liggghts"]):
+                    t0 = time.time()
+                    r = run_liggghts(scene, threads, work) if code == "liggghts" else run_granula(scene, code, threads, work)
+                    samples[code].append(r)
+                    print(f"  {scene} {threads}t {code:14s} rep {rep}: {r['rate']:.2f} M particle-steps/s, "
+                          f"{r['rss']:.0f} MiB, KE {r['ke']:.6g} J, contacts/particle {r['cpp']:.3f} "
+                          f"({time.time() - t0:.0f} s)", flush=True)
+            ref = statistics.median(s["rate"] for s in samples["liggghts"])
+            for code, ss in samples.items():
+                med = statistics.median(s["rate"] for s in ss)
+                rows.append({"scene": scene, "threads": threads, "code": code,
+                             "median_Mps": round(med, 3), "best_Mps": round(max(s["rate"] for s in ss), 3),
+                             "ratio_vs_liggghts": round(med / ref, 3),
+                             "peak_rss_MiB": round(max(s["rss"] for s in ss), 1),
+                             "n_end": ss[-1]["n"], "ke_end_J": ss[-1]["ke"], "contacts_per_particle": round(ss[-1]["cpp"], 3),
+                             "neighbor_rebuilds": ss[-1].get("rebuilds", ""), "wall_rebuilds": ss[-1].get("wall_rebuilds", "")})
+    stamp = time.strftime("%Y-%m-%d")
+    csv_path = os.path.join(RESULTS, "bench.csv")
+    with open(csv_path, "w", newline="") as f:
+        w = csv.DictWriter(f, fieldnames=list(rows[0].keys()))
+        w.writeheader()
+        w.writerows(rows)
+    md = [f"# granula vs LIGGGHTS 3.8.0 ({stamp}, {args.repeats} interleaved repeats, medians)", "",
+          "| scene | threads/ranks | code | M particle-steps/s (median) | best | ratio vs LIGGGHTS | peak RSS MiB | particles at end | KE at end (J) | contacts/particle | rebuilds (list / wall) |",
+          "|---|---|---|---|---|---|---|---|---|---|---|"]
+    for r in rows:
+        md.append(f"| {r['scene']} | {r['threads']} | {r['code']} | {r['median_Mps']} | {r['best_Mps']} | {r['ratio_vs_liggghts']} | "
+                  f"{r['peak_rss_MiB']} | {r['n_end']} | {r['ke_end_J']:.6g} | {r['contacts_per_particle']} | "
+                  f"{r['neighbor_rebuilds']} / {r['wall_rebuilds']} |")
+    open(os.path.join(RESULTS, "bench.md"), "w").write("\n".join(md) + "\n")
+    print("\n".join(md))
+    print(f"\nwritten: {csv_path} and bench.md")
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,120 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+// The kernel's implementations of the SDK interfaces a plugin is handed
+// (Declarations, SetupContext, ParticleEditor, ObservableSink). Private to
+// kernel/sim: they reach into Simulation's members.
+#include <cstring>
+#include <stdexcept>
+
+#include <fmt/format.h>
+
+#include "sim/simulation.hpp"
+
+namespace granula::kernel {
+
+class Simulation::Declarer final : public Declarations {
+ public:
+  Declarer(Simulation& sim, const std::string& plugin) : sim_(sim), plugin_(plugin) {}
+
+  ParticleScalarId particle_scalar(const char* name, FieldUse use, double initial, const char* unit) override {
+    if (use == FieldUse::kRequire) {
+      sim_.required_fields_.emplace_back(std::string("particle:") + name, plugin_);
+      const ParticleScalarId existing = sim_.store_.find_scalar(name);
+      if (existing.valid()) return existing;
+    } else {
+      provided(std::string("particle:") + name);
+    }
+    return sim_.store_.add_scalar(name, initial, unit ? unit : "");
+  }
+  ParticleVec3Id particle_vec3(const char* name, FieldUse use, const char* unit) override {
+    if (use == FieldUse::kRequire) sim_.required_fields_.emplace_back(std::string("particle:") + name, plugin_);
+    else provided(std::string("particle:") + name);
+    return sim_.store_.add_vec3(name, unit ? unit : "");
+  }
+  WallScalarId wall_scalar(const char* name, FieldUse use, double initial, const char* /*unit*/) override {
+    if (use == FieldUse::kRequire) sim_.required_fields_.emplace_back(std::string("wall:") + name, plugin_);
+    else provided(std::string("wall:") + name);
+    return WallScalarId{sim_.walls_.add_scalar_field(name, initial)};
+  }
+  PairHistoryId pair_history(const char* name, int width, bool antisymmetric) override {
+    return sim_.neighbors_.history().add_field(name, width, antisymmetric);
+  }
+  PairHistoryId wall_history(const char* name, int width) override {
+    return sim_.walls_.history().add_field(name, width, false);
+  }
+  void material_property(const char* name, const char* /*unit*/) override {
+    sim_.required_material_props_.push_back(std::string(name) + "\n" + plugin_);
+  }
+  ObservableId observable(const char* name, const char* unit) override {
+    return sim_.observables_.add(name, unit ? unit : "");
+  }
+
+ private:
+  void provided(const std::string& key) { sim_.provided_fields_.push_back(key); }
+  Simulation& sim_;
+  std::string plugin_;
+};
+
+class Simulation::Setup final : public SetupContext {
+ public:
+  explicit Setup(Simulation& sim) : sim_(sim) {}
+  double dt() const override { return sim_.settings_.dt; }
+  int material_count() const override { return static_cast<int>(sim_.materials_.materials.size()); }
+  const char* material_name(int m) const override { return sim_.materials_.materials.at(static_cast<std::size_t>(m)).name.c_str(); }
+  double material_property(int m, const char* name) const override {
+    const Material& mat = sim_.materials_.materials.at(static_cast<std::size_t>(m));
+    if (std::strcmp(name, "density") == 0) return mat.density;
+    const auto v = mat.property(name);
+    if (!v) throw std::runtime_error(fmt::format("material '{}' has no property '{}'", mat.name, name));
+    return *v;
+  }
+  int species_count() const override { return static_cast<int>(sim_.materials_.species.size()); }
+  SpeciesInfo species(int s) const override {
+    const Species& sp = sim_.materials_.species.at(static_cast<std::size_t>(s));
+    const Material& mat = sim_.materials_.materials.at(static_cast<std::size_t>(sp.material));
+    return SpeciesInfo{sp.name.c_str(), sp.material, mat.density, sp.min_radius, sp.max_radius};
+  }
+  ParticleView particles() const override { return sim_.store_.view(); }
+  WallElementView wall_elements() const override { return sim_.walls_.element_view(); }
+  Plugin* find_plugin(const char* name) const override {
+    for (auto& slot : sim_.plugins_)
+      if (slot.name() == name) return &slot.plugin();
+    return nullptr;
+  }
+  const char* output_dir() const override { return sim_.output_dir_.c_str(); }
+  double expected_impact_speed() const override { return sim_.settings_.expected_impact_speed; }
+
+ private:
+  Simulation& sim_;
+};
+
+class Simulation::Editor final : public ParticleEditor {
+ public:
+  std::int64_t insert(const NewParticle& p) override {
+    inserts.push_back(p);
+    return static_cast<std::int64_t>(inserts.size() - 1);
+  }
+  void set_scalar(std::int64_t ticket, ParticleScalarId field, double value) override {
+    values.push_back({ticket, field, value});
+  }
+  void remove(std::size_t index) override { removals.push_back(index); }
+  bool empty() const { return inserts.empty() && removals.empty(); }
+
+  struct Value { std::int64_t ticket; ParticleScalarId field; double value; };
+  std::vector<NewParticle> inserts;
+  std::vector<Value> values;
+  std::vector<std::size_t> removals;
+};
+
+class ObservableWriter final : public ObservableSink {
+ public:
+  explicit ObservableWriter(std::vector<double>& values) : values_(values) {}
+  void set(ObservableId id, double value) override {
+    if (id.valid() && static_cast<std::size_t>(id.index) < values_.size()) values_[static_cast<std::size_t>(id.index)] = value;
+  }
+
+ private:
+  std::vector<double>& values_;
+};
+
+}  // namespace granula::kernel
