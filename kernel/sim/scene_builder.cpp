@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include <fmt/format.h>
+#include <spdlog/spdlog.h>
 
 #include "generate/particle_files.hpp"
 #include "generate/region_fill.hpp"
@@ -110,7 +111,11 @@ void add_walls(const LoadedConfig& config, const MaterialTable& table, WallSet& 
                            motion);
       } else if (type == "mesh") {
         const std::filesystem::path file = config.base_dir / w.at("file").get<std::string>();
-        walls.add_mesh(name, read_stl(file, w.at("scale").get<double>()), material, motion);
+        StlReport report;
+        walls.add_mesh(name, read_stl(file, w.at("scale").get<double>(), &report), material, motion);
+        if (report.skipped_degenerate > 0)
+          spdlog::warn("{}: {} skipped {} degenerate (zero-area) triangles", where(config, ptr), file.string(),
+                       report.skipped_degenerate);
       } else {
         throw SceneError(fmt::format("unknown wall type '{}'", type));
       }

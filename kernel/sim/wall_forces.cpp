@@ -48,6 +48,17 @@ void track_wall_contacts(const WallContacts& c, HistoryStore& history, PairHisto
     }
     if (overlapping) update_contact_maxima(rec, -c.gap[k], -dot(c.force[k], c.normal[k]));
   }
+  // Contacts that left the interaction range this step are not in the batch;
+  // the wall set lists them with their history still readable.
+  for (const EndedWallContact& gone : walls.ended_contacts()) {
+    EndedContact e;
+    if (track_contact(arrays.slot(record, gone.slot), false, time, e)) {
+      e.i = ids[gone.particle];
+      e.j = walls.element_wall(gone.element);
+      e.wall = true;
+      ended.push_back(e);
+    }
+  }
 }
 
 WallTotals wall_totals(const WallContacts& c) {
