@@ -1,10 +1,4 @@
 # SPDX-License-Identifier: MIT
-# GranulaPlugin.cmake sets GRANULA_PLUGIN_CMAKE_DIR in the sdk/ directory scope
-# only, so it is empty in plugins/ and the schema embedding step cannot be
-# found; until the SDK sets it globally, point it at the SDK's cmake folder.
-if(NOT GRANULA_PLUGIN_CMAKE_DIR)
-  set(GRANULA_PLUGIN_CMAKE_DIR "${PROJECT_SOURCE_DIR}/sdk/cmake")
-endif()
 granula_add_plugin(contact_linear_spring_dashpot SOURCES linear_spring_dashpot.cpp SCHEMA schema.json)
 # Shared dry-contact headers: plugins/contact_common/ (header-only).
 target_include_directories(contact_linear_spring_dashpot PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/..")
