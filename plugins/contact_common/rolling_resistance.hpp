@@ -50,8 +50,8 @@ struct EpsdResult {
 
 // One EPSD step. `spring_torque` (N m, torque on i) is the stored spring,
 // updated in place: carried into the current tangent plane like the tangential
-// spring, incremented by -k_r w_r dt, capped at m_max = mu_r R* |F_n|. At the cap the rolling is fully mobilised and the viscous part is
-// off (Ai's f = 0).
+// spring, incremented by -k_r w_r dt, capped at m_max = mu_r R* |F_n|. At the
+// cap the rolling is fully mobilised and the viscous part is off (Ai's f = 0).
 inline EpsdResult epsd_torque(Vec3& spring_torque, const Vec3& w_rel, const Vec3& n, double k_r,
                               double m_max, double c_r, double dt, SpringRotation rotation) {
   const Vec3 w_r = tangential_part(w_rel, n);
