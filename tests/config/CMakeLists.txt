@@ -2,11 +2,6 @@
 # Config loading and validation, and the CLI. The tests validate plugin params
 # against test.contact, built here into its own folder, not the real plugins.
 set(GRANULA_PLUGIN_OUTPUT_DIR "${CMAKE_CURRENT_BINARY_DIR}/plugins")
-# GranulaPlugin.cmake sets this in the sdk folder's scope only; until it is
-# global, name it here (harmless once it is).
-if(NOT GRANULA_PLUGIN_CMAKE_DIR)
-  set(GRANULA_PLUGIN_CMAKE_DIR "${CMAKE_CURRENT_LIST_DIR}/../../sdk/cmake")
-endif()
 granula_add_plugin(test_contact SOURCES test_contact_plugin.cpp SCHEMA test_contact_schema.json)
 
 granula_add_test(config_tests

@@ -6,11 +6,6 @@ set(marker "${CMAKE_CURRENT_BINARY_DIR}/abi0_loaded.marker")
 
 # A valid plugin, built exactly as every plugin is.
 set(GRANULA_PLUGIN_OUTPUT_DIR "${libs}")
-# GranulaPlugin.cmake sets this in the sdk folder's scope only; until it is
-# global, name it here (harmless once it is).
-if(NOT GRANULA_PLUGIN_CMAKE_DIR)
-  set(GRANULA_PLUGIN_CMAKE_DIR "${CMAKE_CURRENT_LIST_DIR}/../../sdk/cmake")
-endif()
 granula_add_plugin(test_dummy SOURCES test_dummy_plugin.cpp SCHEMA test_dummy_schema.json)
 
 # Built for plugin ABI 0; loading it would write the marker and abort.
