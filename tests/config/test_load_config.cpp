@@ -18,7 +18,7 @@ TEST(LoadConfig, ValidConfigPassesAndGetsDocumentedDefaults) {
   // The defaults docs/config.md promises.
   EXPECT_EQ(d["time"]["expected_impact_speed"], 5.0);
   EXPECT_EQ(d["neighbor"]["sort_every_rebuilds"], 20);
-  EXPECT_EQ(d["run"], json({{"threads", 0}, {"seed", 1}}));
+  EXPECT_EQ(d["run"], json({{"threads", 0}, {"seed", 1}, {"warmup_steps", 0}}));
   EXPECT_EQ(d["output"]["dir"], "out");
   EXPECT_EQ(d["output"]["progress_interval_s"], 2.0);
   EXPECT_EQ(d["output"]["contacts"], true);
@@ -33,6 +33,7 @@ TEST(LoadConfig, ValidConfigPassesAndGetsDocumentedDefaults) {
   EXPECT_EQ(d["particles"][0]["velocity"], json({0, 0, 0}));
   EXPECT_FALSE(d["particles"][0].contains("seed"));  // no default: derived from run.seed
   EXPECT_EQ(d["particles"][1]["arrangement"], "lattice");
+  EXPECT_FALSE(d["particles"][3].contains("velocity"));  // no default: the file's own velocities
   // Plugin params: the plugin schema's defaults, nested and in array items.
   const json& params = d["pipeline"][0]["params"];
   EXPECT_EQ(params["restitution"], 0.73);
@@ -81,17 +82,26 @@ TEST(LoadConfig, DocumentationExampleValidates) {
   EXPECT_TRUE(problems.empty()) << listing(problems);
 }
 
-// configs/default.json passes the kernel schema (its plugins are others' work,
-// so the pipeline is replaced by test.contact).
-TEST(LoadConfig, BuiltInDefaultSceneValidates) {
-  std::ifstream in(std::string(GRANULA_SOURCE_DIR) + "/configs/default.json");
-  if (!in) GTEST_SKIP() << "configs/default.json not written yet";
-  std::stringstream text;
-  text << in.rdbuf();
-  json doc = json::parse(text.str());
-  doc["pipeline"] = json::parse(R"([{ "plugin": "test.contact", "params": { "restitution": 0.5 } }])");
-  const auto problems = problems_of(doc);
-  EXPECT_TRUE(problems.empty()) << listing(problems);
+// Every config in the repository (configs/, with the built-in default scene,
+// and bench/) passes the kernel schema, so the schema and the configs the
+// project ships cannot drift apart. Their plugins are others' work, so each
+// pipeline is replaced by test.contact.
+TEST(LoadConfig, RepositoryConfigsValidate) {
+  int checked = 0;
+  for (const char* folder : {"configs", "bench"}) {
+    const auto dir = std::filesystem::path(GRANULA_SOURCE_DIR) / folder;
+    if (!std::filesystem::is_directory(dir)) continue;
+    for (const auto& entry : std::filesystem::directory_iterator(dir)) {
+      if (entry.path().extension() != ".json") continue;
+      json doc = read_json_file(entry.path(), entry.path().string());
+      if (!doc.is_object() || !doc.contains("time")) continue;  // not a run config
+      doc["pipeline"] = json::parse(R"([{ "plugin": "test.contact", "params": { "restitution": 0.5 } }])");
+      const auto problems = problems_of(doc);
+      EXPECT_TRUE(problems.empty()) << entry.path() << listing(problems);
+      ++checked;
+    }
+  }
+  EXPECT_GE(checked, 1) << "configs/default.json at least";
 }
 
 TEST(LoadConfig, ReadsFileAndResolvesBaseDir) {
