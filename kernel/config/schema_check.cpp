@@ -146,8 +146,8 @@ std::string range_message(const json* value, const SchemaList& expanded) {
 
 std::string plural(std::size_t n, const char* word) { return std::to_string(n) + " " + word + (n == 1 ? "" : "s"); }
 
-std::string count_message(const json* value, const SchemaList& expanded, const char* lo_key, const char* hi_key,
-                          const char* unit, std::size_t found) {
+std::string count_message(const SchemaList& expanded, const char* lo_key, const char* hi_key, const char* unit,
+                          std::size_t found) {
   const json* lo = SchemaResolver::keyword(expanded, lo_key);
   const json* hi = SchemaResolver::keyword(expanded, hi_key);
   std::string text;
@@ -156,7 +156,6 @@ std::string count_message(const json* value, const SchemaList& expanded, const c
   else if (lo) text = "expected at least " + plural(lo->get<std::size_t>(), unit);
   else if (hi) text = "expected at most " + plural(hi->get<std::size_t>(), unit);
   else text = "has the wrong number of " + std::string(unit) + "s";
-  (void)value;
   return text + ", got " + std::to_string(found);
 }
 
@@ -228,8 +227,7 @@ const json* value_at(const json& doc, const std::string& pointer) {
   }
 }
 
-}  // namespace
-
+// valijson's raw errors turned into problems.
 std::vector<ConfigProblem> describe_schema_errors(const std::vector<SchemaError>& errors, const json& doc,
                                                   const SchemaResolver& schema, const SchemaPlace& place) {
   std::vector<Classified> kinds;
@@ -281,17 +279,17 @@ std::vector<ConfigProblem> describe_schema_errors(const std::vector<SchemaError>
       case Kind::kRange: message = range_message(value, expanded); break;
       case Kind::kItemCount:
       case Kind::kTooManyItems:
-        message = count_message(value, expanded, "minItems", "maxItems", "item", value ? value->size() : 0);
+        message = count_message(expanded, "minItems", "maxItems", "item", value ? value->size() : 0);
         break;
       case Kind::kLength: {
         const std::size_t n = value && value->is_string() ? value->get<std::string>().size() : 0;
         const json* lo = SchemaResolver::keyword(expanded, "minLength");
         message = n == 0 && lo && *lo == 1 ? "must not be empty"
-                                           : count_message(value, expanded, "minLength", "maxLength", "character", n);
+                                           : count_message(expanded, "minLength", "maxLength", "character", n);
         break;
       }
       case Kind::kKeyCount:
-        message = count_message(value, expanded, "minProperties", "maxProperties", "key", value ? value->size() : 0);
+        message = count_message(expanded, "minProperties", "maxProperties", "key", value ? value->size() : 0);
         break;
       case Kind::kEnum: message = enum_message(value, expanded); break;
       case Kind::kConst: {
@@ -325,6 +323,8 @@ std::vector<ConfigProblem> describe_schema_errors(const std::vector<SchemaError>
   }
   return problems;
 }
+
+}  // namespace
 
 std::vector<ConfigProblem> check_against_schema(const json& doc, const SchemaResolver& schema, const SchemaPlace& place) {
   auto problems = describe_schema_errors(schema.validate(doc), doc, schema, place);

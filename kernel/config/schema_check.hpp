@@ -24,10 +24,6 @@ struct SchemaPlace {
 std::vector<ConfigProblem> check_against_schema(const nlohmann::json& doc, const SchemaResolver& schema,
                                                 const SchemaPlace& place);
 
-// valijson's raw errors turned into problems (exposed for tests).
-std::vector<ConfigProblem> describe_schema_errors(const std::vector<SchemaError>& errors, const nlohmann::json& doc,
-                                                  const SchemaResolver& schema, const SchemaPlace& place);
-
 enum class DefaultsMode {
   kAll,
   kContainersOnly,  // only empty-object/array defaults, so that --set can reach inside sections the file omits
