@@ -136,7 +136,7 @@ INSTANTIATE_TEST_SUITE_P(
                       BadCase{"out_of_range", "/pipeline/1/params/restitution", "1.4"},
                       BadCase{"missing_plugin", "/pipeline/1/plugin", "contact.hertz_mindlin"},
                       BadCase{"malformed_stl", "/walls/1", "broken.stl"}),
-    [](const auto& info) { return std::string(info.param.name); });
+    [](const ::testing::TestParamInfo<BadCase>& p) { return std::string(p.param.name); });
 
 TEST(Cli, PluginsListsTheInTreePlugins) {
   const fs::path dir = scratch("plugins");

@@ -50,11 +50,13 @@ TEST(Conservation, ElasticCollisionConservesEnergy) {
   // would dissipate): the kinetic energy after
   // separation equals the energy before to 1e-6 relative. Velocity Verlet is
   // symplectic; with ~2000 steps per contact its energy error is ~1e-8.
-  for (double offset : {0.0, 0.5}) {
+  for (double angle_deg : {0.0, 30.0}) {
     const auto dir = granula::test::scratch_dir("elastic");
-    const double v = 1.0;
-    granula::test::write_particles_csv(dir / "p.csv", {{{-kRadius - 1e-7, -offset * kRadius, 0}, {v / 2, 0, 0}, {}, kRadius},
-                                                        {{kRadius + 1e-7, offset * kRadius, 0}, {-v / 2, 0, 0}, {}, kRadius}});
+    const double v = 1.0, phi = angle_deg * M_PI / 180.0;
+    // Centres 2r + 0.2 um apart along (cos phi, sin phi); velocities along x.
+    const Vec3 half = (kRadius + 1e-7) * Vec3{std::cos(phi), std::sin(phi), 0.0};
+    granula::test::write_particles_csv(dir / "p.csv", {{-1.0 * half, {v / 2, 0, 0}, {}, kRadius},
+                                                        {half, {-v / 2, 0, 0}, {}, kRadius}});
     json doc = granula::test::pellet_scene(2.5e-8, 6000);
     doc["particles"] = json::array({{{"type", "csv"}, {"file", "p.csv"}, {"species", "p"}}});
     doc["pipeline"] = json::array({{{"plugin", "contact.hertz_mindlin"},
@@ -63,7 +65,7 @@ TEST(Conservation, ElasticCollisionConservesEnergy) {
     const double e0 = kinetic_energy(*sim);
     while (sim->step_index() < 6000) sim->step();
     ASSERT_EQ(sim->take_ended_contacts().size(), 1u);
-    EXPECT_NEAR(kinetic_energy(*sim), e0, 1e-6 * e0) << offset;
+    EXPECT_NEAR(kinetic_energy(*sim), e0, 1e-6 * e0) << angle_deg;
   }
 }
 

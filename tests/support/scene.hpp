@@ -9,6 +9,7 @@
 #include <vector>
 
 #include <nlohmann/json.hpp>
+#include <spdlog/spdlog.h>
 
 #include "config/config.hpp"
 #include "plugin_host/plugin_registry.hpp"
@@ -19,6 +20,8 @@ namespace granula::test {
 
 inline kernel::PluginRegistry& registry() {
   static kernel::PluginRegistry r({GRANULA_TEST_PLUGIN_DIR});
+  // Test scenes are many and small: keep their set-up reports out of the log.
+  spdlog::set_level(spdlog::level::warn);
   return r;
 }
 
@@ -50,7 +53,7 @@ inline nlohmann::json pellet_scene(double dt, std::uint64_t steps) {
   return nlohmann::json{
       {"time", {{"dt", dt}, {"steps", steps}}},
       {"domain", {{"min", {-0.1, -0.1, -0.1}}, {"max", {0.1, 0.1, 0.1}}}},
-      {"output", {{"interval", 0.0}, {"progress_interval_s", 0.0}}},
+      {"output", {{"interval", 1.0}}},
       {"materials", {{{"name", "pellet"}, {"density", 2922.0}, {"youngs_modulus", 1.68e9}, {"poisson_ratio", 0.25}}}},
       {"species", {{{"name", "p"}, {"material", "pellet"}, {"radius", 2.1e-3}}}},
       {"walls", nlohmann::json::array()},
