@@ -320,7 +320,8 @@ void Simulation::step() {
   stage_times_.sources += seconds_since(t0);
   // 2. first half kick and drift; walls follow their motion exactly.
   kick_drift();
-  time_ += settings_.dt;
+  // Time from the step count, not by accumulation, so it does not drift.
+  time_ = static_cast<double>(step_ + 1) * settings_.dt;
   walls_.set_time(time_);
   // 3.-4. neighbours, geometry, forces
   update_neighbors(false);
