@@ -9,6 +9,7 @@
 
 #include <fmt/format.h>
 
+#include "sim/integrator.hpp"
 #include "sim/run.hpp"
 #include "sim/simulation_interfaces.hpp"
 #include "sim/wall_forces.hpp"
@@ -165,21 +166,15 @@ void Simulation::apply_edits(Editor& editor) {
 
 void Simulation::remove_outside_domain() {
   const Vec3 lo = settings_.domain_min, hi = settings_.domain_max;
-  std::vector<std::int32_t> keep;
+  auto inside = [&](const Vec3& x) {
+    return x.x >= lo.x && x.x <= hi.x && x.y >= lo.y && x.y <= hi.y && x.z >= lo.z && x.z <= hi.z;
+  };
   const std::size_t n = store_.size();
-  bool any = false;
-  for (std::size_t i = 0; i < n; ++i) {
-    const Vec3& x = store_.position[i];
-    const bool inside = x.x >= lo.x && x.x <= hi.x && x.y >= lo.y && x.y <= hi.y && x.z >= lo.z && x.z <= hi.z;
-    if (!inside) any = true;
-  }
-  if (!any) return;
+  if (std::all_of(store_.position.begin(), store_.position.end(), inside)) return;
+  std::vector<std::int32_t> keep;
   keep.reserve(n);
-  for (std::size_t i = 0; i < n; ++i) {
-    const Vec3& x = store_.position[i];
-    if (x.x >= lo.x && x.x <= hi.x && x.y >= lo.y && x.y <= hi.y && x.z >= lo.z && x.z <= hi.z)
-      keep.push_back(static_cast<std::int32_t>(i));
-  }
+  for (std::size_t i = 0; i < n; ++i)
+    if (inside(store_.position[i])) keep.push_back(static_cast<std::int32_t>(i));
   lost_ += n - keep.size();
   reorder_store(keep, n);
 }
@@ -265,41 +260,9 @@ void Simulation::compute_forces() {
   }
 }
 
-void Simulation::kick_drift() {
+void Simulation::kick(bool drift) {
   const auto t0 = Clock::now();
-  const std::size_t n = store_.size();
-  const double dt = settings_.dt, h = 0.5 * settings_.dt;
-  Vec3* x = store_.position.data();
-  Vec3* v = store_.velocity.data();
-  Vec3* w = store_.angular_velocity.data();
-  const Vec3* f = store_.force.data();
-  const Vec3* t = store_.torque.data();
-  const double* m = store_.mass.data();
-  const double* I = store_.inertia.data();
-#pragma omp parallel for schedule(static) num_threads(settings_.threads)
-  for (std::size_t i = 0; i < n; ++i) {
-    v[i] += (h / m[i]) * f[i];
-    w[i] += (h / I[i]) * t[i];
-    x[i] += dt * v[i];
-  }
-  stage_times_.integration += seconds_since(t0);
-}
-
-void Simulation::kick() {
-  const auto t0 = Clock::now();
-  const std::size_t n = store_.size();
-  const double h = 0.5 * settings_.dt;
-  Vec3* v = store_.velocity.data();
-  Vec3* w = store_.angular_velocity.data();
-  const Vec3* f = store_.force.data();
-  const Vec3* t = store_.torque.data();
-  const double* m = store_.mass.data();
-  const double* I = store_.inertia.data();
-#pragma omp parallel for schedule(static) num_threads(settings_.threads)
-  for (std::size_t i = 0; i < n; ++i) {
-    v[i] += (h / m[i]) * f[i];
-    w[i] += (h / I[i]) * t[i];
-  }
+  half_kick(store_, settings_.dt, drift, settings_.threads);
   stage_times_.integration += seconds_since(t0);
 }
 
@@ -319,7 +282,7 @@ void Simulation::step() {
   }
   stage_times_.sources += seconds_since(t0);
   // 2. first half kick and drift; walls follow their motion exactly.
-  kick_drift();
+  kick(/*drift=*/true);
   // Time from the step count, not by accumulation, so it does not drift.
   time_ = static_cast<double>(step_ + 1) * settings_.dt;
   walls_.set_time(time_);
@@ -328,7 +291,7 @@ void Simulation::step() {
   ++step_;
   compute_forces();
   // 5. second half kick, then processes after integration
-  kick();
+  kick(/*drift=*/false);
   bool any_process = false;
   for (auto& slot : plugins_) any_process = any_process || slot.has(kRoleProcess);
   if (any_process) {

@@ -126,8 +126,7 @@ class Simulation {
   void reorder_store(const std::vector<std::int32_t>& new_to_old, std::size_t old_size);
   void update_neighbors(bool force);
   void compute_forces();
-  void kick_drift();
-  void kick();
+  void kick(bool drift);
   StepContext step_context(bool sample);
   void collect_time_steps();
   void check_needs();

@@ -1,17 +1,18 @@
 # SPDX-License-Identifier: MIT
-# granula_add_plugin(<target> SOURCES <src>... SCHEMA <schema.json>)
+# granula_add_plugin(<target> SOURCES <src>... SCHEMA <schema.json> [NO_INSTALL])
 #
 # Builds one granula plugin: a shared module with hidden visibility whose JSON
 # Schema is embedded at build time (edit schema.json, rebuild, and the binary
 # follows). In-tree plugins and third-party plugins use this same function.
 #   - output: <GRANULA_PLUGIN_OUTPUT_DIR>/<target>.so (default: the build's lib/granula/plugins)
-#   - install: <prefix>/lib/granula/plugins, where the granula executable looks.
+#   - install: <prefix>/lib/granula/plugins, where the granula executable looks
+#     (NO_INSTALL: build only, for test plugins).
 include_guard(GLOBAL)
 
 function(granula_add_plugin target)
   # The folder of this file, wherever the function is called from.
   set(GRANULA_PLUGIN_CMAKE_DIR "${CMAKE_CURRENT_FUNCTION_LIST_DIR}")
-  cmake_parse_arguments(ARG "" "SCHEMA" "SOURCES" ${ARGN})
+  cmake_parse_arguments(ARG "NO_INSTALL" "SCHEMA" "SOURCES" ${ARGN})
   if(NOT ARG_SOURCES)
     message(FATAL_ERROR "granula_add_plugin(${target}): SOURCES is required")
   endif()
@@ -42,5 +43,7 @@ function(granula_add_plugin target)
     CXX_VISIBILITY_PRESET hidden
     VISIBILITY_INLINES_HIDDEN ON
     LIBRARY_OUTPUT_DIRECTORY "${GRANULA_PLUGIN_OUTPUT_DIR}")
-  install(TARGETS ${target} LIBRARY DESTINATION lib/granula/plugins)
+  if(NOT ARG_NO_INSTALL)
+    install(TARGETS ${target} LIBRARY DESTINATION lib/granula/plugins)
+  endif()
 endfunction()

@@ -2,7 +2,7 @@
 # Config loading and validation, and the CLI. The tests validate plugin params
 # against test.contact, built here into its own folder, not the real plugins.
 set(GRANULA_PLUGIN_OUTPUT_DIR "${CMAKE_CURRENT_BINARY_DIR}/plugins")
-granula_add_plugin(test_contact SOURCES test_contact_plugin.cpp SCHEMA test_contact_schema.json)
+granula_add_plugin(test_contact SOURCES test_contact_plugin.cpp SCHEMA test_contact_schema.json NO_INSTALL)
 
 granula_add_test(config_tests
   SOURCES test_load_config.cpp test_messages.cpp test_overrides.cpp test_json_file.cpp

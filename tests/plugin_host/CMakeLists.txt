@@ -6,7 +6,7 @@ set(marker "${CMAKE_CURRENT_BINARY_DIR}/abi0_loaded.marker")
 
 # A valid plugin, built exactly as every plugin is.
 set(GRANULA_PLUGIN_OUTPUT_DIR "${libs}")
-granula_add_plugin(test_dummy SOURCES test_dummy_plugin.cpp SCHEMA test_dummy_schema.json)
+granula_add_plugin(test_dummy SOURCES test_dummy_plugin.cpp SCHEMA test_dummy_schema.json NO_INSTALL)
 
 # Built for plugin ABI 0; loading it would write the marker and abort.
 add_library(test_fake_abi0 MODULE fake_abi0.cpp)

@@ -1,0 +1,31 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+// Velocity Verlet for translation and rotation of spheres (the integrator is a
+// kernel part; another scheme replaces this one function pair):
+//   v += dt/2 F/m,  w += dt/2 T/I,  then (first half only) x += dt v.
+// Forces use the half-step velocities, as LIGGGHTS' nve/sphere does.
+#include <cstddef>
+
+#include "core/particle_store.hpp"
+
+namespace granula::kernel {
+
+inline void half_kick(ParticleStore& store, double dt, bool drift, int threads) {
+  const std::size_t n = store.size();
+  const double h = 0.5 * dt;
+  Vec3* x = store.position.data();
+  Vec3* v = store.velocity.data();
+  Vec3* w = store.angular_velocity.data();
+  const Vec3* f = store.force.data();
+  const Vec3* t = store.torque.data();
+  const double* m = store.mass.data();
+  const double* inertia = store.inertia.data();
+#pragma omp parallel for schedule(static) num_threads(threads)
+  for (std::size_t i = 0; i < n; ++i) {
+    v[i] += (h / m[i]) * f[i];
+    w[i] += (h / inertia[i]) * t[i];
+    if (drift) x[i] += dt * v[i];
+  }
+}
+
+}  // namespace granula::kernel
