@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 #include <spdlog/spdlog.h>
 
@@ -25,9 +26,12 @@ inline kernel::PluginRegistry& registry() {
   return r;
 }
 
-// A scratch folder per test, under the build tree.
+// A scratch folder per test case, under the build tree: CTest runs test
+// cases of one executable in parallel, so the folder names the case.
 inline std::filesystem::path scratch_dir(const std::string& name) {
-  const auto dir = std::filesystem::path(GRANULA_TEST_BINARY_DIR) / "scratch" / name;
+  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+  const std::string owner = info ? std::string(info->test_suite_name()) + "." + info->name() : "no_test";
+  const auto dir = std::filesystem::path(GRANULA_TEST_BINARY_DIR) / "scratch" / owner / name;
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
   return dir;
