@@ -132,14 +132,15 @@ void add_pipeline(const LoadedConfig& config, PluginRegistry& registry, Simulati
   for (std::size_t k = 0; k < pipeline.size(); ++k) {
     const json& e = pipeline[k];
     const std::string id = e.at("plugin").get<std::string>();
-    const std::string name = e.contains("name") ? e.at("name").get<std::string>() : id;
-    for (const auto& slot : sim.plugins())
-      if (slot.name() == name)
-        throw SceneError(where(config, fmt::format("/pipeline/{}/name", k)) +
-                         fmt::format(": instance name '{}' is used twice; give one of them a \"name\"", name));
+    // Validation gave every entry a unique name (the id by default).
+    const std::string name = e.at("name").get<std::string>();
     auto log = std::make_unique<PluginLog>(name);
-    auto instance = registry.instantiate(id, name, e.at("params").dump(), log->sink());
-    sim.add_plugin(std::move(instance), std::move(log));
+    try {
+      auto instance = registry.instantiate(id, name, e.at("params").dump(), log->sink());
+      sim.add_plugin(std::move(instance), std::move(log));
+    } catch (const std::exception& ex) {
+      throw SceneError(where(config, fmt::format("/pipeline/{}/params", k)) + ": " + ex.what());
+    }
   }
 }
 
@@ -169,6 +170,11 @@ ParticleRecords read_particle_entry(const LoadedConfig& config, std::size_t k, c
     spec.radius_max = sp.max_radius;
     if (e.contains("velocity")) spec.velocity = vec3(e.at("velocity"));
     spec.seed = e.contains("seed") ? e.at("seed").get<std::uint64_t>() : seed + k;
+    spec.lattice = e.at("lattice").get<std::string>() == "simple_cubic" ? LatticeType::kSimpleCubic
+                                                                        : LatticeType::kHexagonalClosePacked;
+    spec.gap = e.at("gap").get<double>();
+    spec.jitter = e.at("jitter").get<double>();
+    spec.max_attempts = e.at("max_attempts").get<std::size_t>();
     spec.first_id = so_far.next_id();
     spec.where = where(config, ptr);
     return fill_region(spec, ExistingSpheres{so_far.position, so_far.radius});
