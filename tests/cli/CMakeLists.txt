@@ -2,4 +2,7 @@
 # The granula executable end to end: output contract and refusals of bad input.
 granula_add_test(cli_tests SOURCES cli_test.cpp)
 target_include_directories(cli_tests PRIVATE "${CMAKE_SOURCE_DIR}/tests")
-add_dependencies(cli_tests granula)
+add_dependencies(cli_tests granula test_fake_abi0)
+# A library built for plugin ABI 0 (tests/plugin_host), to be refused end to end.
+target_compile_definitions(cli_tests PRIVATE
+  FAKE_ABI0_LIBRARY="$<TARGET_FILE:test_fake_abi0>")

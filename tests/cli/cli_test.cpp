@@ -138,6 +138,23 @@ INSTANTIATE_TEST_SUITE_P(
                       BadCase{"malformed_stl", "/walls/1", "broken.stl"}),
     [](const ::testing::TestParamInfo<BadCase>& p) { return std::string(p.param.name); });
 
+TEST(Cli, PluginBuiltForAnotherAbiIsRefusedBeforeLoading) {
+  const fs::path dir = scratch("old_abi");
+  fs::create_directories(dir / "plugins");
+  fs::copy_file(FAKE_ABI0_LIBRARY, dir / "plugins" / "test_old.so");
+  json scene = small_scene();
+  scene["pipeline"].push_back({{"plugin", "test.old"}});
+  write_json(dir / "scene.json", scene);
+  const Result r = granula("run " + (dir / "scene.json").string() + " --out " + (dir / "out").string() +
+                               " --plugin-path " + (dir / "plugins").string(),
+                           dir);
+  EXPECT_NE(r.exit_code, 0);
+  EXPECT_NE(r.err.find("ABI 0"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("test_old.so"), std::string::npos) << "the message names the file: " << r.err;
+  EXPECT_NE(r.err.find("/pipeline/2"), std::string::npos) << "and where the config names it: " << r.err;
+  EXPECT_FALSE(fs::exists(dir / "out"));
+}
+
 TEST(Cli, PluginsListsTheInTreePlugins) {
   const fs::path dir = scratch("plugins");
   const Result r = granula("plugins --json", dir);
