@@ -27,8 +27,14 @@ void PairContacts::build(NeighborList& list, const ParticleView& p, double range
   const Vec3* v = p.velocity;
   const Vec3* w = p.angular_velocity;
   const double* r = p.radius;
+  const std::int32_t* off_p = off.data();
+  const std::int32_t* nb_p = nb.data();
+  const std::uint64_t* ids = p.id;
 
-#pragma omp parallel num_threads(threads)
+  // firstprivate: every thread works on its own copies of the pointers, which
+  // the compiler can keep in registers (byte stores to `active` could alias
+  // shared variables and would force a reload per pair).
+#pragma omp parallel num_threads(threads) firstprivate(x, v, w, r, off_p, nb_p, ids, active, arrays, record, range, time)
   {
     const int t = omp_get_thread_num();
     ThreadBuffer& b = threads_[static_cast<std::size_t>(t)];
@@ -39,8 +45,8 @@ void PairContacts::build(NeighborList& list, const ParticleView& p, double range
     for (std::size_t i = i0; i < i1; ++i) {
       const Vec3 xi = x[i];
       const double ri = r[i];
-      for (std::int32_t k = off[i]; k < off[i + 1]; ++k) {
-        const std::int32_t j = nb[static_cast<std::size_t>(k)];
+      for (std::int32_t k = off_p[i]; k < off_p[i + 1]; ++k) {
+        const std::int32_t j = nb_p[k];
         const Vec3 d = x[j] - xi;
         const double reach = ri + r[j] + range;
         const double dist2 = norm2(d);
@@ -49,8 +55,8 @@ void PairContacts::build(NeighborList& list, const ParticleView& p, double range
             if (record.valid()) {
               EndedContact e;
               if (track_contact(arrays.slot(record, k), false, time, e)) {
-                e.i = p.id[i];
-                e.j = static_cast<std::int64_t>(p.id[j]);
+                e.i = ids[i];
+                e.j = static_cast<std::int64_t>(ids[j]);
                 b.ended.push_back(e);
               }
             }
@@ -74,8 +80,8 @@ void PairContacts::build(NeighborList& list, const ParticleView& p, double range
         if (record.valid()) {
           EndedContact e;
           if (track_contact(arrays.slot(record, k), gap < 0.0, time, e)) {
-            e.i = p.id[i];
-            e.j = static_cast<std::int64_t>(p.id[j]);
+            e.i = ids[i];
+            e.j = static_cast<std::int64_t>(ids[j]);
             b.ended.push_back(e);
           }
         }
