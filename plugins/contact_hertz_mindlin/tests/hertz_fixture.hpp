@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
 #pragma once
-// The bench material (4.2 mm ceramic pellets, /work/shared/bench/README.md) and
+// The bench material (4.2 mm ceramic pellets, shared/bench/README.md) and
 // a head-on impact driven through the plugin's own per-contact function.
 #include <cmath>
 

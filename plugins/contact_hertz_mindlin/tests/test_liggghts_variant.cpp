@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
 // damping "liggghts" reproduces the peer's physics (LIGGGHTS 3.8 `model hertz
-// tangential history`, as written out in /work/shared/bench/README.md,
+// tangential history`, as written out in shared/bench/README.md,
 // "The peer's physics"), formula by formula and in the peer's measured impact.
 #include <cmath>
 #include <random>
