@@ -42,6 +42,16 @@ void PairContacts::build(NeighborList& list, const ParticleView& p, double range
     const std::size_t i0 = n * static_cast<std::size_t>(t) / static_cast<std::size_t>(threads);
     const std::size_t i1 = n * static_cast<std::size_t>(t + 1) / static_cast<std::size_t>(threads);
     row_begin_[static_cast<std::size_t>(t)] = i0;
+    // Starts or ends the pair's contact record; an ended contact is logged.
+    auto log_contact = [&](std::size_t i, std::int32_t j, std::int32_t k, bool overlapping) {
+      if (!record.valid()) return;
+      EndedContact e;
+      if (track_contact(arrays.slot(record, k), overlapping, time, e)) {
+        e.i = ids[i];
+        e.j = static_cast<std::int64_t>(ids[j]);
+        b.ended.push_back(e);
+      }
+    };
     for (std::size_t i = i0; i < i1; ++i) {
       const Vec3 xi = x[i];
       const double ri = r[i];
@@ -52,14 +62,7 @@ void PairContacts::build(NeighborList& list, const ParticleView& p, double range
         const double dist2 = norm2(d);
         if (dist2 >= reach * reach) {
           if (active[k]) {
-            if (record.valid()) {
-              EndedContact e;
-              if (track_contact(arrays.slot(record, k), false, time, e)) {
-                e.i = ids[i];
-                e.j = static_cast<std::int64_t>(ids[j]);
-                b.ended.push_back(e);
-              }
-            }
+            log_contact(i, j, k, false);
             hist.clear_slot(k);
             active[k] = 0;
           }
@@ -77,14 +80,7 @@ void PairContacts::build(NeighborList& list, const ParticleView& p, double range
         b.n.push_back(nrm);
         b.gap.push_back(gap);
         b.vrel.push_back(vrel);
-        if (record.valid()) {
-          EndedContact e;
-          if (track_contact(arrays.slot(record, k), gap < 0.0, time, e)) {
-            e.i = ids[i];
-            e.j = static_cast<std::int64_t>(ids[j]);
-            b.ended.push_back(e);
-          }
-        }
+        log_contact(i, j, k, gap < 0.0);
       }
     }
   }

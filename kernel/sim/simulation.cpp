@@ -52,6 +52,7 @@ void Simulation::add_plugin(std::unique_ptr<PluginInstance> instance, std::uniqu
   PluginSlot slot;
   slot.instance = std::move(instance);
   slot.log = std::move(log);
+  roles_ |= slot.instance->roles();
   plugins_.push_back(std::move(slot));
 }
 
@@ -95,8 +96,9 @@ void Simulation::initialize() {
   for (auto& slot : plugins_) call_plugin(slot, "setup", [&](Plugin& p) { p.setup(ctx); });
   collect_time_steps();
   walls_.set_time(time_);
-  update_neighbors(true);
-  compute_forces();
+  const double range = interaction_range();
+  update_neighbors(true, range);
+  compute_forces(range);
 }
 
 // ---- the step -----------------------------------------------------------------
@@ -179,9 +181,8 @@ void Simulation::remove_outside_domain() {
   reorder_store(keep, n);
 }
 
-void Simulation::update_neighbors(bool force) {
+void Simulation::update_neighbors(bool force, double range) {
   const auto t0 = Clock::now();
-  const double range = interaction_range();
   const std::size_t n = store_.size();
   bool rebuild = force || needs_rebuild_ || neighbors_.needs_rebuild(store_.position.data(), n, range);
   if (rebuild) {
@@ -199,14 +200,13 @@ void Simulation::update_neighbors(bool force) {
   stage_times_.neighbor += seconds_since(t0);
 }
 
-void Simulation::compute_forces() {
+void Simulation::compute_forces(double range) {
   const std::size_t n = store_.size();
   Vec3* f = store_.force.data();
   Vec3* t = store_.torque.data();
   std::memset(static_cast<void*>(f), 0, n * sizeof(Vec3));
   std::memset(static_cast<void*>(t), 0, n * sizeof(Vec3));
   const bool sample = settings_.sample_every > 0 && step_ % settings_.sample_every == 0;
-  const double range = interaction_range();
   StepContext ctx = step_context(sample);
 
   auto t0 = Clock::now();
@@ -220,18 +220,10 @@ void Simulation::compute_forces() {
   PairBatch pb = pairs_.batch(neighbors_);
   WallBatch wb = wall_contacts_.batch(walls_.history().arrays());
   for (auto& slot : plugins_) {
-    if (slot.has(kRolePairForce) && pb.size > 0) {
-      if (sample) snapshot_.assign(pb.force, pb.force + pb.size);
-      call_plugin(slot, "pair_forces", [&](Plugin& p) { p.pair_forces(ctx, pb); });
-      if (sample)
-        for (std::size_t k = 0; k < pb.size; ++k) slot.force_sum += norm(pb.force[k] - snapshot_[k]);
-    }
-    if (slot.has(kRoleWallForce) && wb.size > 0) {
-      if (sample) snapshot_.assign(wb.force, wb.force + wb.size);
-      call_plugin(slot, "wall_forces", [&](Plugin& p) { p.wall_forces(ctx, wb); });
-      if (sample)
-        for (std::size_t k = 0; k < wb.size; ++k) slot.force_sum += norm(wb.force[k] - snapshot_[k]);
-    }
+    if (slot.has(kRolePairForce) && pb.size > 0)
+      call_force_plugin(slot, "pair_forces", sample, pb.force, pb.size, [&](Plugin& p) { p.pair_forces(ctx, pb); });
+    if (slot.has(kRoleWallForce) && wb.size > 0)
+      call_force_plugin(slot, "wall_forces", sample, wb.force, wb.size, [&](Plugin& p) { p.wall_forces(ctx, wb); });
   }
   t0 = Clock::now();
   pairs_.scatter(f, t, n);
@@ -240,24 +232,33 @@ void Simulation::compute_forces() {
   track_wall_contacts(wall_contacts_, walls_.history(), wall_record_, walls_, store_.id.data(), time_, ended_);
   stage_times_.scatter += seconds_since(t0);
   // Body forces last, straight into the particle arrays.
-  for (auto& slot : plugins_) {
-    if (!slot.has(kRoleBodyForce)) continue;
-    if (sample) snapshot_.assign(f, f + n);
-    call_plugin(slot, "body_forces", [&](Plugin& p) { p.body_forces(ctx); });
-    if (sample)
-      for (std::size_t i = 0; i < n; ++i) slot.force_sum += norm(f[i] - snapshot_[i]);
-  }
-  bool any_process = false;
-  for (auto& slot : plugins_) any_process = any_process || slot.has(kRoleProcess);
-  if (any_process) {
+  for (auto& slot : plugins_)
+    if (slot.has(kRoleBodyForce))
+      call_force_plugin(slot, "body_forces", sample, f, n, [&](Plugin& p) { p.body_forces(ctx); });
+  if (roles_ & kRoleProcess) {
     t0 = Clock::now();
     Editor editor;
     for (auto& slot : plugins_)
       if (slot.has(kRoleProcess)) call_plugin(slot, "after_forces", [&](Plugin& p) { p.after_forces(ctx, pb, wb, editor); });
-    pending_edits_ = !editor.empty();
-    if (pending_edits_) deferred_editor_ = std::make_unique<Editor>(std::move(editor));
+    defer_edits(std::move(editor));
     stage_times_.processes += seconds_since(t0);
   }
+}
+
+template <class F>
+void Simulation::call_force_plugin(PluginSlot& slot, const char* stage, bool sample, const Vec3* forces, std::size_t n,
+                                  F&& call) {
+  // On sample steps, the plugin's share of force is what it added to the array.
+  if (sample) snapshot_.assign(forces, forces + n);
+  call_plugin(slot, stage, std::forward<F>(call));
+  if (sample)
+    for (std::size_t k = 0; k < n; ++k) slot.force_sum += norm(forces[k] - snapshot_[k]);
+}
+
+void Simulation::defer_edits(Editor&& editor) {
+  if (editor.empty()) return;
+  if (!deferred_editor_) deferred_editor_ = std::make_unique<Editor>();
+  deferred_editor_->append(std::move(editor));
 }
 
 void Simulation::kick(bool drift) {
@@ -287,32 +288,19 @@ void Simulation::step() {
   time_ = static_cast<double>(step_ + 1) * settings_.dt;
   walls_.set_time(time_);
   // 3.-4. neighbours, geometry, forces
-  update_neighbors(false);
+  const double range = interaction_range();
+  update_neighbors(false, range);
   ++step_;
-  compute_forces();
+  compute_forces(range);
   // 5. second half kick, then processes after integration
   kick(/*drift=*/false);
-  bool any_process = false;
-  for (auto& slot : plugins_) any_process = any_process || slot.has(kRoleProcess);
-  if (any_process) {
+  if (roles_ & kRoleProcess) {
     t0 = Clock::now();
     Editor editor;
     StepContext ctx = step_context(false);
     for (auto& slot : plugins_)
       if (slot.has(kRoleProcess)) call_plugin(slot, "after_integration", [&](Plugin& p) { p.after_integration(ctx, editor); });
-    if (!editor.empty()) {
-      if (deferred_editor_) {
-        auto& d = *deferred_editor_;
-        d.inserts.insert(d.inserts.end(), editor.inserts.begin(), editor.inserts.end());
-        d.removals.insert(d.removals.end(), editor.removals.begin(), editor.removals.end());
-        for (auto v : editor.values) {
-          v.ticket += static_cast<std::int64_t>(d.inserts.size() - editor.inserts.size());
-          d.values.push_back(v);
-        }
-      } else {
-        deferred_editor_ = std::make_unique<Editor>(std::move(editor));
-      }
-    }
+    defer_edits(std::move(editor));
     stage_times_.processes += seconds_since(t0);
   }
   particle_steps_ += store_.size();
@@ -350,9 +338,7 @@ const ObservableTable& Simulation::observe() {
 
 void Simulation::write_outputs(std::int32_t frame, bool final) {
   const auto t0 = Clock::now();
-  bool any_writer = false;
-  for (auto& slot : plugins_) any_writer = any_writer || slot.has(kRoleWriter);
-  if (!any_writer) return;
+  if (!(roles_ & kRoleWriter)) return;
   OutputView out = output_view(frame, final);
   for (auto& slot : plugins_) {
     if (!slot.has(kRoleWriter)) continue;

@@ -124,8 +124,13 @@ class Simulation {
   void apply_edits(Editor& editor);
   void remove_outside_domain();
   void reorder_store(const std::vector<std::int32_t>& new_to_old, std::size_t old_size);
-  void update_neighbors(bool force);
-  void compute_forces();
+  void update_neighbors(bool force, double range);
+  void compute_forces(double range);
+  // Calls one force stage, measuring the plugin's share on sample steps.
+  template <class F>
+  void call_force_plugin(PluginSlot& slot, const char* stage, bool sample, const Vec3* forces, std::size_t n, F&& call);
+  // Edits a process asked for, applied at the start of the next step.
+  void defer_edits(Editor&& editor);
   void kick(bool drift);
   StepContext step_context(bool sample);
   void collect_time_steps();
@@ -148,7 +153,7 @@ class Simulation {
   std::vector<std::string> provided_fields_;
   std::string output_dir_;
   std::unique_ptr<Editor> deferred_editor_;  // edits processes asked for, applied at the next step's start
-  bool pending_edits_ = false;
+  std::uint32_t roles_ = 0;                  // union of the pipeline's roles
 
   std::vector<TimeStepFinding> time_step_findings_;
   StageTimes stage_times_;

@@ -99,6 +99,16 @@ class Simulation::Editor final : public ParticleEditor {
   }
   void remove(std::size_t index) override { removals.push_back(index); }
   bool empty() const { return inserts.empty() && removals.empty(); }
+  // Takes over another editor's edits; its tickets shift past ours.
+  void append(Editor&& other) {
+    const auto shift = static_cast<std::int64_t>(inserts.size());
+    inserts.insert(inserts.end(), other.inserts.begin(), other.inserts.end());
+    removals.insert(removals.end(), other.removals.begin(), other.removals.end());
+    for (Value v : other.values) {
+      v.ticket += shift;
+      values.push_back(v);
+    }
+  }
 
   struct Value { std::int64_t ticket; ParticleScalarId field; double value; };
   std::vector<NewParticle> inserts;
