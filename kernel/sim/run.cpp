@@ -90,18 +90,19 @@ int run_simulation(const LoadedConfig& config, const RunOptions& options, Plugin
   // Everything is validated and built: only now does the output folder appear.
   RunOutput out(out_dir, config.doc, sim->settings().contact_log);
   const SimulationSettings& s = sim->settings();
-  out.write_timeseries_header(sim->observe().names);
-  out.write_timeseries_row(sim->step_index(), sim->time(), sim->observe().values);
+  const ObservableTable& initial = sim->observe();
+  out.write_timeseries_header(initial.names);
+  out.write_timeseries_row(sim->step_index(), sim->time(), initial.values);
   std::int32_t frame = 0;
   sim->write_outputs(frame++, false);
 
   const auto start = Clock::now();
   auto last_progress = start;
-  Clock::time_point timed_start = start;
+  Clock::time_point timed_start = start;  // moved to the end of the warm-up
   std::uint64_t timed_ps_start = 0;
-  if (warmup == 0) timed_start = start;
-  std::uint64_t next_output_step = s.output_interval > 0 ? static_cast<std::uint64_t>(std::llround(s.output_interval / s.dt)) : s.steps;
-  const std::uint64_t output_every = std::max<std::uint64_t>(1, next_output_step);
+  // Steps between outputs (the schema keeps output.interval > 0).
+  const std::uint64_t output_every =
+      std::max<std::uint64_t>(1, static_cast<std::uint64_t>(std::llround(s.output_interval / s.dt)));
   while (sim->step_index() < s.steps) {
     sim->step();
     const std::uint64_t k = sim->step_index();
