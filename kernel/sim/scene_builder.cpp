@@ -247,9 +247,16 @@ std::unique_ptr<Simulation> build_scene(const LoadedConfig& config, PluginRegist
   add_materials(config, sim->materials());
   add_walls(config, sim->materials(), sim->walls());
   add_pipeline(config, registry, *sim);
-  sim->declare_plugins();
-  add_particles(config, *sim);
-  sim->initialize();
+  // The simulation does not know the config's file: name it here.
+  try {
+    sim->declare_plugins();
+    add_particles(config, *sim);
+    sim->initialize();
+  } catch (const SceneError& e) {
+    const std::string what = e.what();
+    if (what.rfind(config.source_name, 0) == 0) throw;
+    throw SceneError(config.source_name + ": " + what);
+  }
   return sim;
 }
 

@@ -72,9 +72,7 @@ void Simulation::check_needs() {
                                      plugin, field.substr(0, colon), field.substr(colon + 1)));
     }
   }
-  for (const auto& entry : required_material_props_) {
-    const auto nl = entry.find('\n');
-    const std::string prop = entry.substr(0, nl), plugin = entry.substr(nl + 1);
+  for (const auto& [prop, plugin] : required_material_props_) {
     for (std::size_t m = 0; m < materials_.materials.size(); ++m) {
       const Material& mat = materials_.materials[m];
       if (!mat.property(prop))

@@ -8,9 +8,7 @@
 //   4. pair geometry once per pair; pair, wall and body forces; deterministic scatter
 //   5. processes after forces, second half kick, processes after integration
 //   6. observables and writers at output times
-#include <chrono>
 #include <cstdint>
-#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -31,7 +29,7 @@ namespace granula::kernel {
 struct SimulationSettings {
   double dt = 1e-6;
   std::uint64_t steps = 0;
-  double output_interval = 0.0;  // 0: only the first and last output
+  double output_interval = 0.0;  // simulated time between outputs (> 0)
   double progress_interval_s = 2.0;
   bool progress = true;
   bool contact_log = true;
@@ -148,7 +146,7 @@ class Simulation {
   std::vector<EndedContact> ended_;
 
   PairHistoryId pair_record_, wall_record_;
-  std::vector<std::string> required_material_props_;
+  std::vector<std::pair<std::string, std::string>> required_material_props_;  // (property, plugin)
   std::vector<std::pair<std::string, std::string>> required_fields_;  // ("particle:name", plugin)
   std::vector<std::string> provided_fields_;
   std::string output_dir_;
@@ -164,7 +162,6 @@ class Simulation {
   std::uint64_t rebuilds_since_sort_ = 0;
   bool needs_rebuild_ = true;
   std::vector<Vec3> snapshot_;
-  ObservableId core_obs_begin_;
 };
 
 }  // namespace granula::kernel

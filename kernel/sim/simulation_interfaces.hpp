@@ -43,7 +43,7 @@ class Simulation::Declarer final : public Declarations {
     return sim_.walls_.history().add_field(name, width, false);
   }
   void material_property(const char* name, const char* /*unit*/) override {
-    sim_.required_material_props_.push_back(std::string(name) + "\n" + plugin_);
+    sim_.required_material_props_.emplace_back(name, plugin_);
   }
   ObservableId observable(const char* name, const char* unit) override {
     return sim_.observables_.add(name, unit ? unit : "");

@@ -116,6 +116,7 @@ TEST_P(CliRefuses, BadInputGetsAClearErrorAndNoOutput) {
   if (kind == "wrong_type") scene["time"]["dt"] = "fast";
   if (kind == "out_of_range") scene["pipeline"][1]["params"]["restitution"] = 1.4;
   if (kind == "missing_plugin") scene["pipeline"][1]["plugin"] = "contact.hertz_mindlinn";
+  if (kind == "missing_property") scene["materials"][0].erase("youngs_modulus");
   if (kind == "malformed_stl") {
     std::ofstream(dir / "broken.stl") << "solid broken\n facet normal 0 0 1\n  outer loop\n   vertex 0 0 x\n";
     scene["walls"].push_back({{"name", "plate"}, {"type", "mesh"}, {"file", "broken.stl"}, {"material", "m"}});
@@ -135,7 +136,8 @@ INSTANTIATE_TEST_SUITE_P(
                       BadCase{"wrong_type", "/time/dt", "number"},
                       BadCase{"out_of_range", "/pipeline/1/params/restitution", "1.4"},
                       BadCase{"missing_plugin", "/pipeline/1/plugin", "contact.hertz_mindlin"},
-                      BadCase{"malformed_stl", "/walls/1", "broken.stl"}),
+                      BadCase{"malformed_stl", "/walls/1", "broken.stl"},
+                      BadCase{"missing_property", "/materials/0", "youngs_modulus"}),
     [](const ::testing::TestParamInfo<BadCase>& p) { return std::string(p.param.name); });
 
 TEST(Cli, PluginBuiltForAnotherAbiIsRefusedBeforeLoading) {
