@@ -8,6 +8,8 @@
 #include <numeric>
 #include <tuple>
 
+#include "granula/parallel.hpp"
+
 namespace granula::kernel {
 
 namespace {
@@ -22,11 +24,13 @@ void NeighborList::configure(const Vec3& lo, const Vec3& hi, double skin) {
   skin_ = skin;
 }
 
-bool NeighborList::needs_rebuild(const Vec3* x, std::size_t n, double range) const {
+bool NeighborList::needs_rebuild(const Vec3* x, std::size_t n, double range, int threads) const {
   if (built_range_ < 0.0 || range > built_range_ || reference_.size() != n) return true;
   const double limit2 = 0.25 * skin_ * skin_;
   bool moved = false;
-#pragma omp parallel for schedule(static) reduction(|| : moved)
+  // One distance per particle: cheap, so threads only for large stores.
+  const int team = team_size(threads, n, 8 * kMinItemsPerThread);
+#pragma omp parallel for schedule(static) reduction(|| : moved) num_threads(team) if (team > 1)
   for (std::size_t i = 0; i < n; ++i) moved = moved || norm2(x[i] - reference_[i]) > limit2;
   return moved;
 }
@@ -69,7 +73,8 @@ void NeighborList::build(const Vec3* x, const double* r, std::size_t n, double r
   const double pad = range + skin_;
   bin(x, n, std::max(2.0 * rmax + pad, 1e-12));
 
-  threads = std::max(1, threads);
+  // Searching a particle's 27 cells costs ~1 us: a few hundred rows per thread.
+  threads = team_size(threads, n, kMinItemsPerThread / 2);
   thread_rows_.resize(static_cast<std::size_t>(threads));
   row_count_.assign(n, 0);
 #pragma omp parallel num_threads(threads)
@@ -119,16 +124,16 @@ void NeighborList::build(const Vec3* x, const double* r, std::size_t n, double r
   reference_.assign(x, x + n);
   built_range_ = range;
   ++rebuilds_;
-  carry_history();
+  carry_history(threads);
 }
 
-void NeighborList::carry_history() {
+void NeighborList::carry_history(int threads) {
   const std::size_t n = rows();
   new_to_old_.assign(neighbors_.size(), -1);
   swapped_.assign(prev_identity_ ? 0 : neighbors_.size(), 0);
   const std::size_t prev_rows = prev_offsets_.empty() ? 0 : prev_offsets_.size() - 1;
   const std::size_t common = std::min(n, prev_rows);
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) num_threads(threads) if (threads > 1)
   for (std::size_t i = 0; i < common; ++i) {
     std::int32_t a = offsets_[i], ae = offsets_[i + 1];
     std::int32_t b = prev_offsets_[i], be = prev_offsets_[i + 1];

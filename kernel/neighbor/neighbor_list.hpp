@@ -21,7 +21,7 @@ class NeighborList {
 
   // True when a particle moved more than skin/2 since the last build, or the
   // interaction range grew beyond the one the list was built for.
-  bool needs_rebuild(const Vec3* x, std::size_t n, double range) const;
+  bool needs_rebuild(const Vec3* x, std::size_t n, double range, int threads) const;
 
   // Rebuilds the list; history of surviving pairs is carried over.
   void build(const Vec3* x, const double* r, std::size_t n, double range, int threads);
@@ -46,7 +46,7 @@ class NeighborList {
 
  private:
   void bin(const Vec3* x, std::size_t n, double cell);
-  void carry_history();
+  void carry_history(int threads);
 
   Vec3 lo_, hi_;
   double skin_ = 0.0;

@@ -7,6 +7,7 @@
 #include <cstddef>
 
 #include "core/particle_store.hpp"
+#include "granula/parallel.hpp"
 
 namespace granula::kernel {
 
@@ -20,7 +21,9 @@ inline void half_kick(ParticleStore& store, double dt, bool drift, int threads) 
   const Vec3* t = store.torque.data();
   const double* m = store.mass.data();
   const double* inertia = store.inertia.data();
-#pragma omp parallel for schedule(static) num_threads(threads)
+  // A kick is a few loads and stores per particle: worth a thread only in bulk.
+  const int team = team_size(threads, n, 4 * kMinItemsPerThread);
+#pragma omp parallel for schedule(static) num_threads(team) if (team > 1)
   for (std::size_t i = 0; i < n; ++i) {
     v[i] += (h / m[i]) * f[i];
     w[i] += (h / inertia[i]) * t[i];

@@ -7,16 +7,20 @@
 #include <cmath>
 #include <cstring>
 
+#include "granula/parallel.hpp"
+
 namespace granula::kernel {
 
 void PairContacts::build(NeighborList& list, const ParticleView& p, double range, double time, int threads,
                          std::vector<EndedContact>& ended) {
-  threads = std::max(1, threads);
+  const std::size_t n = list.rows();
+  // The team, and with it the row partition that scatter() reuses, depends only
+  // on the particle count and the thread setting: repeatable.
+  threads = team_size(threads, n, kMinItemsPerThread / 8);  // rows hold ~8 pairs each
   threads_.resize(static_cast<std::size_t>(threads));
   row_begin_.assign(static_cast<std::size_t>(threads) + 1, 0);
   pair_begin_.assign(static_cast<std::size_t>(threads) + 1, 0);
   ids_ = p.id;
-  const std::size_t n = list.rows();
   const auto& off = list.offsets();
   const auto& nb = list.neighbors();
   HistoryStore& hist = list.history();

@@ -34,6 +34,7 @@ ObservableId ObservableTable::add(const std::string& name, const std::string& un
 
 Simulation::Simulation(SimulationSettings settings) : settings_(std::move(settings)) {
   neighbors_.configure(settings_.domain_min, settings_.domain_max, settings_.skin);
+  walls_.set_threads(settings_.threads);
   static const char* kCore[][2] = {{"n_particles", "1"},       {"kinetic_energy", "J"}, {"rotational_energy", "J"},
                                    {"mean_speed", "m/s"},      {"mean_contact_force", "N"}, {"n_contacts", "1"},
                                    {"n_wall_contacts", "1"},   {"mean_wall_contact_force", "N"},
@@ -182,7 +183,7 @@ void Simulation::remove_outside_domain() {
 void Simulation::update_neighbors(bool force, double range) {
   const auto t0 = Clock::now();
   const std::size_t n = store_.size();
-  bool rebuild = force || needs_rebuild_ || neighbors_.needs_rebuild(store_.position.data(), n, range);
+  bool rebuild = force || needs_rebuild_ || neighbors_.needs_rebuild(store_.position.data(), n, range, settings_.threads);
   if (rebuild) {
     remove_outside_domain();
     if (settings_.sort_every_rebuilds > 0 && ++rebuilds_since_sort_ >= static_cast<std::uint64_t>(settings_.sort_every_rebuilds) &&

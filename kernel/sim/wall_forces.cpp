@@ -5,6 +5,7 @@
 
 #include <algorithm>
 
+#include "granula/parallel.hpp"
 #include "walls/wall_set.hpp"
 
 namespace granula::kernel {
@@ -12,7 +13,7 @@ namespace granula::kernel {
 void scatter_wall_forces(const WallContacts& c, Vec3* force, Vec3* torque, int threads) {
   const std::size_t m = c.size();
   if (m == 0) return;
-  threads = std::max(1, std::min<int>(threads, static_cast<int>(m)));
+  threads = team_size(threads, m);
 #pragma omp parallel num_threads(threads)
   {
     const int t = omp_get_thread_num();

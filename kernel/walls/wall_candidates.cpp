@@ -45,7 +45,8 @@ double WallSet::max_particle_displacement(const Vec3* x, const double* r, std::s
   const Vec3* ref = ref_x_.data();
   const double* ref_r = ref_r_.data();
   const auto count = static_cast<std::ptrdiff_t>(n);
-#pragma omp parallel for schedule(static) reduction(max : moved2, grown) if (count > kParallelParticles)
+  const int team = team_size(threads_, n, kMinParticlesPerThread);
+#pragma omp parallel for schedule(static) reduction(max : moved2, grown) num_threads(team) if (team > 1)
   for (std::ptrdiff_t i = 0; i < count; ++i) {
     moved2 = std::max(moved2, norm2(x[i] - ref[i]));
     grown = std::max(grown, r[i] - ref_r[i]);
@@ -89,12 +90,12 @@ void WallSet::collect_candidates(const Vec3& x, double r, double cutoff, ThreadS
 
 void WallSet::build(const Vec3* x, const double* r, std::size_t n, double range, double skin) {
   flush_ended();  // their slots are about to be renumbered
-  const int max_threads = omp_get_max_threads();
-  ensure_scratch(max_threads);
+  const int team = team_size(threads_, n, kMinParticlesPerThread);
+  ensure_scratch(team);
   new_offsets_.assign(n + 1, 0);
   int used_threads = 1;
   const double cutoff = range + skin;
-#pragma omp parallel num_threads(max_threads) if (static_cast<std::ptrdiff_t>(n) > kParallelParticles)
+#pragma omp parallel num_threads(team) if (team > 1)
   {
     const int t = omp_get_thread_num(), nt = omp_get_num_threads();
 #pragma omp single
@@ -142,7 +143,8 @@ void WallSet::remap_history(std::size_t n) {
   const std::size_t old_rows = offsets_.size() - 1;
   new_to_old_.assign(static_cast<std::size_t>(new_offsets_[n]), -1);
   const auto count = static_cast<std::ptrdiff_t>(n);
-#pragma omp parallel for schedule(static) if (count > kParallelParticles)
+  const int team = team_size(threads_, n, kMinParticlesPerThread);
+#pragma omp parallel for schedule(static) num_threads(team) if (team > 1)
   for (std::ptrdiff_t ii = 0; ii < count; ++ii) {
     const auto i = static_cast<std::size_t>(ii);
     std::int32_t old_i = -1;

@@ -49,15 +49,15 @@ void WallSet::find_contacts(const Vec3* x, const Vec3* v, const Vec3* w, const d
                            " particles, called with " + std::to_string(n) +
                            "; call update_candidates after particles change");
   flush_ended();
-  const int max_threads = omp_get_max_threads();
-  ensure_scratch(max_threads);
+  const std::int32_t total = offsets_[n];
+  const int team = team_size(threads_, static_cast<std::size_t>(total), kMinParticlesPerThread);
+  ensure_scratch(team);
   int used_threads = 1;
   // Blocks of about equal candidate counts (wall contacts cluster in space, and
   // the store is sorted spatially), contiguous so output stays in particle order.
   // A block has at most as many contacts as candidates, so each thread writes
   // straight into `out` from its first candidate's index; the blocks are then
   // moved together.
-  const std::int32_t total = offsets_[n];
   const std::size_t n_rows = rows_.size();  // particles with candidates
   auto split = [&](int t, int nt) -> std::size_t {  // an index into rows_
     if (t >= nt) return n_rows;
@@ -70,7 +70,7 @@ void WallSet::find_contacts(const Vec3* x, const Vec3* v, const Vec3* w, const d
     return k < n_rows ? static_cast<std::size_t>(offsets_[static_cast<std::size_t>(rows_[k])]) : static_cast<std::size_t>(total);
   };
   out.reserve(static_cast<std::size_t>(total));
-#pragma omp parallel num_threads(max_threads) if (total > kParallelParticles)
+#pragma omp parallel num_threads(team) if (team > 1)
   {
     const int t = omp_get_thread_num(), nt = omp_get_num_threads();
 #pragma omp single

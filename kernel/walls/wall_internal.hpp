@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "granula/parallel.hpp"
 #include "walls/wall_set.hpp"
 
 namespace granula::kernel {
@@ -36,9 +37,9 @@ struct WallSet::Wall {
   Vec3 moving_velocity;     // the part of the translation that moves the surface
 };
 
-// Below this many particles (or candidate entries) loops run on one thread:
-// starting a parallel region costs more than the work.
-inline constexpr std::ptrdiff_t kParallelParticles = 2048;
+// Particles (or candidate entries) per thread below which a loop uses fewer
+// threads: starting a parallel region costs more than the work.
+inline constexpr std::size_t kMinParticlesPerThread = 1024;
 
 struct WallSet::ThreadScratch {
   struct Eval {

@@ -135,6 +135,8 @@ class WallSet {
   WallElementView element_view();  // valid until the next add_* or add_scalar_field
 
   // ---- Contact detection.
+  // Threads the detection loops may use (each uses fewer when it has little work).
+  void set_threads(int threads) { threads_ = threads < 1 ? 1 : threads; }
   HistoryStore& history() { return history_; }
   // Returns true if the list was rebuilt.
   bool update_candidates(const Vec3* x, const double* r, std::size_t n, double range, double skin, bool force);
@@ -190,6 +192,7 @@ class WallSet {
   std::vector<double> field_initial_;
   std::vector<double*> field_pointers_;
   double time_ = 0.0;
+  int threads_ = 1;
 
   HistoryStore history_;
   std::vector<std::int32_t> offsets_{0}, elements_;

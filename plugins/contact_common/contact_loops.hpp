@@ -11,6 +11,7 @@
 
 #include "contact_common/contact_evaluate.hpp"
 #include "contact_common/effective_properties.hpp"
+#include "granula/parallel.hpp"
 #include "granula/views.hpp"
 
 namespace granula::contact {
@@ -36,7 +37,8 @@ void run_pair_batch(const typename Law::Coefficients* table, int n_materials,
   const ParticleView& p = ctx.particles;
   const double dt = ctx.dt;
   const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(b.size);
-#pragma omp parallel for schedule(static)
+  const int team = team_size(ctx.threads, b.size);
+#pragma omp parallel for schedule(static) num_threads(team) if (team > 1)
   for (std::ptrdiff_t k = 0; k < n; ++k) {
     double* spring = b.history.slot(h.spring, b.slot[k]);
     double* rolling = kEpsd ? b.history.slot(h.rolling, b.slot[k]) : nullptr;
@@ -85,7 +87,8 @@ void run_wall_batch(const typename Law::Coefficients* table, int n_materials,
   const std::int32_t* wall_material = ctx.wall_elements.material;
   const double dt = ctx.dt;
   const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(b.size);
-#pragma omp parallel for schedule(static)
+  const int team = team_size(ctx.threads, b.size);
+#pragma omp parallel for schedule(static) num_threads(team) if (team > 1)
   for (std::ptrdiff_t k = 0; k < n; ++k) {
     double* spring = b.history.slot(h.spring, b.slot[k]);
     double* rolling = kEpsd ? b.history.slot(h.rolling, b.slot[k]) : nullptr;

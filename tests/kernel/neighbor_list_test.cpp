@@ -72,14 +72,14 @@ TEST(NeighborList, RebuildTriggersAtHalfSkin) {
   NeighborList list;
   list.configure({0, 0, 0}, {0.01, 0.01, 0.01}, 1e-3);
   list.build(c.x.data(), c.r.data(), c.x.size(), 0.0, 1);
-  EXPECT_FALSE(list.needs_rebuild(c.x.data(), c.x.size(), 0.0));
+  EXPECT_FALSE(list.needs_rebuild(c.x.data(), c.x.size(), 0.0, 2));
   c.x[17].x += 0.49e-3;
-  EXPECT_FALSE(list.needs_rebuild(c.x.data(), c.x.size(), 0.0));
+  EXPECT_FALSE(list.needs_rebuild(c.x.data(), c.x.size(), 0.0, 2));
   c.x[17].x += 0.02e-3;  // now 0.51 mm > skin / 2
-  EXPECT_TRUE(list.needs_rebuild(c.x.data(), c.x.size(), 0.0));
+  EXPECT_TRUE(list.needs_rebuild(c.x.data(), c.x.size(), 0.0, 2));
   // A larger interaction range than the list was built for forces a rebuild.
   c.x[17].x -= 0.02e-3;
-  EXPECT_TRUE(list.needs_rebuild(c.x.data(), c.x.size(), 1e-4));
+  EXPECT_TRUE(list.needs_rebuild(c.x.data(), c.x.size(), 1e-4, 2));
 }
 
 TEST(NeighborList, HistoryFollowsPairsAcrossRebuildAndResort) {

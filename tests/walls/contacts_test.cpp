@@ -1,7 +1,6 @@
 // SPDX-License-Identifier: MIT
 // find_contacts on analytic walls: contact geometry and relative velocity
 // against hand-computed values, history activity, threads, buffer reuse.
-#include <omp.h>
 
 #include <cmath>
 #include <numbers>
@@ -139,12 +138,10 @@ TEST(WallContactsAnalytic, DeterministicAcrossThreadsAndReusesBuffers) {
   for (int i = 0; i < 4000; ++i) p.add({u(rng), u(rng), z(rng)}, 0.002, {u(rng), u(rng), u(rng)}, {u(rng), 0, 0});
   walls.set_time(0.01);
   WallContacts one, three;
-  const int saved = omp_get_max_threads();
-  omp_set_num_threads(1);
+  walls.set_threads(1);
   detect(walls, p, 1e-4, one, true);
-  omp_set_num_threads(3);
+  walls.set_threads(3);
   detect(walls, p, 1e-4, three, true);
-  omp_set_num_threads(saved);
   ASSERT_GT(one.size(), 500u);
   ASSERT_EQ(one.size(), three.size());
   for (std::size_t k = 0; k < one.size(); ++k) {

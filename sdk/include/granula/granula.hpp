@@ -4,6 +4,7 @@
 #include "granula/abi.hpp"
 #include "granula/export.hpp"
 #include "granula/log.hpp"
+#include "granula/parallel.hpp"
 #include "granula/params.hpp"
 #include "granula/plugin.hpp"
 #include "granula/span.hpp"
