@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include "core/particle_store.hpp"
 
+#include "granula/parallel.hpp"
+
 namespace granula::kernel {
 
 ParticleScalarId ParticleStore::add_scalar(const std::string& name, double initial, const std::string& unit) {
@@ -32,7 +34,7 @@ ParticleVec3Id ParticleStore::find_vec3(const std::string& name) const {
 void ParticleStore::reserve(std::size_t n) {
   id.reserve(n); species.reserve(n); material.reserve(n);
   position.reserve(n); velocity.reserve(n); angular_velocity.reserve(n); force.reserve(n); torque.reserve(n);
-  radius.reserve(n); mass.reserve(n); inertia.reserve(n);
+  radius.reserve(n); mass.reserve(n); inertia.reserve(n); inv_mass.reserve(n); inv_inertia.reserve(n);
   for (auto& f : scalars_) f.data.reserve(n);
   for (auto& f : vec3s_) f.data.reserve(n);
 }
@@ -52,9 +54,25 @@ std::size_t ParticleStore::append(std::uint64_t pid, std::int32_t species_index,
   radius.push_back(r);
   mass.push_back(m);
   inertia.push_back(inertia_value);
+  inv_mass.push_back(1.0 / m);
+  inv_inertia.push_back(1.0 / inertia_value);
   for (auto& f : scalars_) f.data.push_back(f.initial);
   for (auto& f : vec3s_) f.data.emplace_back();
   return id.size() - 1;
+}
+
+void ParticleStore::refresh_inverse_mass(int threads) {
+  const std::size_t n = size();
+  const double* m = mass.data();
+  const double* in = inertia.data();
+  double* im = inv_mass.data();
+  double* ii = inv_inertia.data();
+  const int team = team_size(threads, n, 8 * kMinItemsPerThread);
+#pragma omp parallel for schedule(static) num_threads(team) if (team > 1)
+  for (std::size_t i = 0; i < n; ++i) {
+    im[i] = 1.0 / m[i];
+    ii[i] = 1.0 / in[i];
+  }
 }
 
 template <class T>
@@ -73,7 +91,7 @@ void ParticleStore::reorder(const std::vector<std::int32_t>& new_to_old) {
   reorder_array(species, new_to_old, si);
   reorder_array(material, new_to_old, si);
   for (auto* a : {&position, &velocity, &angular_velocity, &force, &torque}) reorder_array(*a, new_to_old, sv);
-  for (auto* a : {&radius, &mass, &inertia}) reorder_array(*a, new_to_old, sd);
+  for (auto* a : {&radius, &mass, &inertia, &inv_mass, &inv_inertia}) reorder_array(*a, new_to_old, sd);
   for (auto& f : scalars_) reorder_array(f.data, new_to_old, sd);
   for (auto& f : vec3s_) reorder_array(f.data, new_to_old, sv);
 }

@@ -49,6 +49,10 @@ class ParticleStore {
   // Entries may be omitted (deletion); new_to_old.size() is the new size.
   void reorder(const std::vector<std::int32_t>& new_to_old);
 
+  // Recomputes inv_mass and inv_inertia from mass and inertia (after a stage
+  // that may have changed them: sources and processes).
+  void refresh_inverse_mass(int threads);
+
   // View for plugins; pointers valid until the next append/reorder.
   ParticleView view();
 
@@ -61,6 +65,9 @@ class ParticleStore {
   std::vector<std::int32_t> material;
   std::vector<Vec3> position, velocity, angular_velocity, force, torque;
   std::vector<double> radius, mass, inertia;
+  // Derived, kernel-only: the integrator multiplies instead of dividing twice
+  // per particle and half step.
+  std::vector<double> inv_mass, inv_inertia;
 
  private:
   template <class T>

@@ -19,15 +19,25 @@ inline void half_kick(ParticleStore& store, double dt, bool drift, int threads) 
   Vec3* w = store.angular_velocity.data();
   const Vec3* f = store.force.data();
   const Vec3* t = store.torque.data();
-  const double* m = store.mass.data();
-  const double* inertia = store.inertia.data();
+  // Inverses kept by the store (refreshed after any stage that may change mass):
+  // a division per particle and half step would cost as much as the rest.
+  const double* inv_m = store.inv_mass.data();
+  const double* inv_i = store.inv_inertia.data();
   // A kick is a few loads and stores per particle: worth a thread only in bulk.
   const int team = team_size(threads, n, 4 * kMinItemsPerThread);
+  if (drift) {
 #pragma omp parallel for schedule(static) num_threads(team) if (team > 1)
-  for (std::size_t i = 0; i < n; ++i) {
-    v[i] += (h / m[i]) * f[i];
-    w[i] += (h / inertia[i]) * t[i];
-    if (drift) x[i] += dt * v[i];
+    for (std::size_t i = 0; i < n; ++i) {
+      v[i] += (h * inv_m[i]) * f[i];
+      w[i] += (h * inv_i[i]) * t[i];
+      x[i] += dt * v[i];
+    }
+  } else {
+#pragma omp parallel for schedule(static) num_threads(team) if (team > 1)
+    for (std::size_t i = 0; i < n; ++i) {
+      v[i] += (h * inv_m[i]) * f[i];
+      w[i] += (h * inv_i[i]) * t[i];
+    }
   }
 }
 

@@ -43,6 +43,10 @@ nlohmann::json make_summary(Simulation& sim, double wall, double timed_wall, std
   s["particle_steps_per_s"] = timed_wall > 0 ? static_cast<double>(timed_particle_steps) / timed_wall : 0.0;
   s["neighbor_rebuilds"] = sim.neighbors().rebuild_count();
   s["wall_candidate_rebuilds"] = sim.walls().rebuild_count();
+  // List sizes at the end: entries per particle say what each step's scans cost.
+  const double n_now = std::max<double>(1.0, static_cast<double>(sim.store().size()));
+  s["neighbor_entries_per_particle"] = static_cast<double>(sim.neighbors().size()) / n_now;
+  s["wall_candidates_per_particle"] = static_cast<double>(sim.walls().candidate_stats().entries) / n_now;
   const auto& st = sim.stage_times();
   s["stages_s"] = {{"sources", st.sources},       {"integration", st.integration},     {"neighbor", st.neighbor},
                    {"pair_geometry", st.pair_geometry}, {"wall_contacts", st.wall_contacts}, {"scatter", st.scatter},

@@ -240,6 +240,7 @@ void Simulation::compute_forces(double range) {
     for (auto& slot : plugins_)
       if (slot.has(kRoleProcess)) call_plugin(slot, "after_forces", [&](Plugin& p) { p.after_forces(ctx, pb, wb, editor); });
     defer_edits(std::move(editor));
+    store_.refresh_inverse_mass(settings_.threads);  // a process may change mass or inertia
     stage_times_.processes += seconds_since(t0);
   }
 }
@@ -279,6 +280,9 @@ void Simulation::step() {
       deferred_editor_.reset();
     }
     apply_edits(editor);
+    // A source may change mass or inertia in place (appended particles get their
+    // inverses on insertion).
+    if (roles_ & kRoleSource) store_.refresh_inverse_mass(settings_.threads);
   }
   stage_times_.sources += seconds_since(t0);
   // 2. first half kick and drift; walls follow their motion exactly.
@@ -300,6 +304,7 @@ void Simulation::step() {
     for (auto& slot : plugins_)
       if (slot.has(kRoleProcess)) call_plugin(slot, "after_integration", [&](Plugin& p) { p.after_integration(ctx, editor); });
     defer_edits(std::move(editor));
+    store_.refresh_inverse_mass(settings_.threads);  // a process may change mass or inertia
     stage_times_.processes += seconds_since(t0);
   }
   particle_steps_ += store_.size();

@@ -36,7 +36,7 @@ struct SimulationSettings {
   int threads = 1;
   double skin = 1e-3;
   Vec3 domain_min, domain_max;
-  int sort_every_rebuilds = 20;
+  int sort_every_rebuilds = 2;
   double expected_impact_speed = 5.0;
   std::uint64_t sample_every = 100;  // steps between per-plugin force-share samples
 };

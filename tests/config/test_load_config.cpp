@@ -17,7 +17,7 @@ TEST(LoadConfig, ValidConfigPassesAndGetsDocumentedDefaults) {
   EXPECT_EQ(c.base_dir, std::filesystem::path("/tmp"));
   // The defaults docs/config.md promises.
   EXPECT_EQ(d["time"]["expected_impact_speed"], 5.0);
-  EXPECT_EQ(d["neighbor"]["sort_every_rebuilds"], 20);
+  EXPECT_EQ(d["neighbor"]["sort_every_rebuilds"], 2);
   EXPECT_EQ(d["run"], json({{"threads", 0}, {"seed", 1}, {"warmup_steps", 0}}));
   EXPECT_EQ(d["output"]["dir"], "out");
   EXPECT_EQ(d["output"]["progress_interval_s"], 2.0);

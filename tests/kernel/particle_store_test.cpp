@@ -22,3 +22,19 @@ TEST(ParticleStore, FieldsFollowReorderAndDeletion) {
   EXPECT_EQ(v.scalar(liquid)[1], 20.0);
   EXPECT_EQ(s.next_id(), 105u);
 }
+
+// The integrator multiplies by stored inverses: they must follow appends,
+// re-sorts and deletions, and a refresh after a mass change (coating growth).
+TEST(ParticleStore, InverseMassFollowsTheStoreAndRefreshes) {
+  ParticleStore s;
+  for (int i = 0; i < 4; ++i) s.append(1 + i, 0, 0, Vec3{}, {}, {}, 1e-3, 1.0 + i, 2.0 + i);
+  s.reorder({3, 1});
+  ASSERT_EQ(s.inv_mass.size(), 2u);
+  EXPECT_EQ(s.inv_mass[0], 1.0 / 4.0);
+  EXPECT_EQ(s.inv_inertia[1], 1.0 / 3.0);
+  s.mass[1] = 8.0;
+  s.inertia[0] = 0.5;
+  s.refresh_inverse_mass(2);
+  EXPECT_EQ(s.inv_mass[1], 1.0 / 8.0);
+  EXPECT_EQ(s.inv_inertia[0], 2.0);
+}
