@@ -116,8 +116,9 @@ StepContext Simulation::step_context(bool sample) {
 
 double Simulation::interaction_range() const {
   double range = 0.0;
-  for (const auto& slot : plugins_)
-    if (slot.has(kRolePairForce) || slot.has(kRoleWallForce)) range = std::max(range, slot.plugin().interaction_range());
+  // Every plugin is asked: a process that manages pair state (liquid bridges
+  // up to their rupture distance) needs those pairs in the batch too.
+  for (const auto& slot : plugins_) range = std::max(range, slot.plugin().interaction_range());
   return range;
 }
 

@@ -17,7 +17,8 @@ class Gravity final : public granula::Plugin {
   void body_forces(const granula::StepContext& ctx) override {
     const auto& p = ctx.particles;
     const granula::Vec3 g = g_;
-#pragma omp parallel for schedule(static) num_threads(ctx.threads)
+    const int team = granula::team_size(ctx.threads, p.size, 4 * granula::kMinItemsPerThread);
+#pragma omp parallel for schedule(static) num_threads(team) if (team > 1)
     for (std::size_t i = 0; i < p.size; ++i) p.force[i] += granula::gravity::force(p.mass[i], g);
   }
 

@@ -168,8 +168,9 @@ class GRANULA_VISIBLE Plugin {
   virtual void setup(const SetupContext& /*ctx*/) {}
   virtual void report_time_step(const SetupContext& /*ctx*/, TimeStepReport& /*report*/) const {}
 
-  // Largest gap (m, beyond contact) at which this plugin's forces act right now.
-  // Asked once per step; the kernel sizes the neighbour cutoff from it.
+  // Largest gap (m, beyond contact) at which this plugin's forces act, or at
+  // which a process must see pairs, right now. Asked of every plugin once per
+  // step; the kernel sizes the neighbour cutoff and the batches from it.
   virtual double interaction_range() const { return 0.0; }
 
   // Role kRoleSource: before the step.
