@@ -20,7 +20,7 @@ function(granula_add_test name)
 endfunction()
 set(GRANULA_ADD_TEST_DEFINED ON PARENT_SCOPE)
 
-file(GLOB test_dirs LIST_DIRECTORIES true "${CMAKE_CURRENT_SOURCE_DIR}/*")
+file(GLOB test_dirs LIST_DIRECTORIES true CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*")
 list(SORT test_dirs)
 foreach(dir IN LISTS test_dirs)
   if(IS_DIRECTORY "${dir}" AND EXISTS "${dir}/CMakeLists.txt")
@@ -30,7 +30,7 @@ endforeach()
 
 # Plugin tests live beside each plugin (plugins/<name>/tests/CMakeLists.txt) and
 # are added here, where granula_add_test exists.
-file(GLOB plugin_test_dirs LIST_DIRECTORIES true "${CMAKE_SOURCE_DIR}/plugins/*/tests")
+file(GLOB plugin_test_dirs LIST_DIRECTORIES true CONFIGURE_DEPENDS "${CMAKE_SOURCE_DIR}/plugins/*/tests")
 list(SORT plugin_test_dirs)
 foreach(dir IN LISTS plugin_test_dirs)
   if(EXISTS "${dir}/CMakeLists.txt")
