@@ -25,8 +25,15 @@ void NeighborList::configure(const Vec3& lo, const Vec3& hi, double skin) {
 }
 
 bool NeighborList::needs_rebuild(const Vec3* x, std::size_t n, double range, int threads) const {
-  if (built_range_ < 0.0 || range > built_range_ || reference_.size() != n) return true;
-  const double limit2 = 0.25 * skin_ * skin_;
+  if (built_range_ < 0.0 || reference_.size() != n) return true;
+  // A pair missing from the list had gap >= built_range + skin; two particles
+  // that moved at most d each have since closed it by at most 2 d, and the
+  // pairs that matter now are those with gap < range. So the list holds them
+  // all while 2 d + (range - built_range) < skin: a growing range uses up the
+  // skin instead of forcing a rebuild on every step it grows.
+  const double budget = skin_ - std::max(0.0, range - built_range_);
+  if (budget <= 0.0) return true;
+  const double limit2 = 0.25 * budget * budget;
   bool moved = false;
   // One distance per particle: cheap, so threads only for large stores.
   const int team = team_size(threads, n, 8 * kMinItemsPerThread);

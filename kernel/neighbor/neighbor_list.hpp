@@ -19,8 +19,8 @@ class NeighborList {
   // (the kernel removes particles that leave the domain).
   void configure(const Vec3& lo, const Vec3& hi, double skin);
 
-  // True when a particle moved more than skin/2 since the last build, or the
-  // interaction range grew beyond the one the list was built for.
+  // True when a particle moved more than half the skin left since the last
+  // build: the skin minus the growth of the interaction range since then.
   bool needs_rebuild(const Vec3* x, std::size_t n, double range, int threads) const;
 
   // Rebuilds the list; history of surviving pairs is carried over.

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <random>
 #include <set>
 
@@ -77,9 +78,39 @@ TEST(NeighborList, RebuildTriggersAtHalfSkin) {
   EXPECT_FALSE(list.needs_rebuild(c.x.data(), c.x.size(), 0.0, 2));
   c.x[17].x += 0.02e-3;  // now 0.51 mm > skin / 2
   EXPECT_TRUE(list.needs_rebuild(c.x.data(), c.x.size(), 0.0, 2));
-  // A larger interaction range than the list was built for forces a rebuild.
+  // A larger interaction range uses up skin: at 0.49 mm moved, a growth of
+  // 0.01 mm still fits (2 x 0.49 + 0.01 < 1), 0.03 mm does not, and a growth of
+  // a whole skin rebuilds with no motion at all.
   c.x[17].x -= 0.02e-3;
-  EXPECT_TRUE(list.needs_rebuild(c.x.data(), c.x.size(), 1e-4, 2));
+  EXPECT_FALSE(list.needs_rebuild(c.x.data(), c.x.size(), 0.01e-3, 2));
+  EXPECT_TRUE(list.needs_rebuild(c.x.data(), c.x.size(), 0.03e-3, 2));
+  c.x[17].x -= 0.49e-3;
+  EXPECT_FALSE(list.needs_rebuild(c.x.data(), c.x.size(), 0.99e-3, 2));
+  EXPECT_TRUE(list.needs_rebuild(c.x.data(), c.x.size(), 1e-3, 2));
+}
+
+// The list must hold every pair within the grown range after moves that the
+// skin budget allowed: compare with brute force.
+TEST(NeighborList, GrownRangeWithinTheSkinBudgetKeepsEveryPair) {
+  Cloud c = random_cloud(400, 0.01, 9);
+  NeighborList list;
+  const double skin = 5e-4, built = 1e-4;
+  list.configure({0, 0, 0}, {0.01, 0.01, 0.01}, skin);
+  list.build(c.x.data(), c.r.data(), c.x.size(), built, 1);
+  std::mt19937 rng(4);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  const double grown = built + 0.3 * skin, step = 0.34 * skin / std::sqrt(3.0);  // |d| < 0.34 skin
+  for (auto& x : c.x) x += Vec3{u(rng), u(rng), u(rng)} * step;
+  // 2 x 0.34 skin + 0.3 skin < skin: within the budget, no rebuild is asked for.
+  ASSERT_FALSE(list.needs_rebuild(c.x.data(), c.x.size(), grown, 1));
+  const auto& off = list.offsets();
+  const auto& nb = list.neighbors();
+  for (std::size_t i = 0; i < c.x.size(); ++i)
+    for (std::size_t j = i + 1; j < c.x.size(); ++j) {
+      if (std::sqrt(norm2(c.x[j] - c.x[i])) - c.r[i] - c.r[j] >= grown) continue;
+      EXPECT_TRUE(std::binary_search(nb.begin() + off[i], nb.begin() + off[i + 1], static_cast<std::int32_t>(j)))
+          << i << "-" << j;
+    }
 }
 
 TEST(NeighborList, HistoryFollowsPairsAcrossRebuildAndResort) {
