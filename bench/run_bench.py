@@ -85,6 +85,16 @@ def granula_config(scene, variant, work):
                 w.update({"name": "plate", "type": "disc", "center": [0, 0, 0], "normal": [0, 0, 1], "radius": 0.155,
                           "material": "pellet",
                           "motion": {"rotation": {"axis_point": [0, 0, 0], "axis": [0, 0, 1], "rpm": 300}}})
+    if variant in ("liquid_idle", "wet"):
+        # The peer physics plus the liquid plugins: with no liquid anywhere
+        # (liquid_idle: what a dry scene pays for having them in its pipeline)
+        # or with the paper's water film on every particle (wet).
+        liquid = 1e-10 if variant == "wet" else 0.0  # m^3 per pellet: a film of ~1.8 um
+        cfg["pipeline"] += [
+            {"plugin": "liquid.bridges", "params": {"contact_angle": 28.65, "initial_liquid_volume": liquid}},
+            {"plugin": "liquid.capillary_israelachvili", "params": {"surface_tension": 0.07575, "contact_angle": 28.65}},
+            {"plugin": "liquid.viscous_lubrication", "params": {"viscosity": 1.01e-3}},
+        ]
     path = os.path.join(work, f"{scene}_{variant}.json")
     json.dump(cfg, open(path, "w"), indent=1)
     return path
@@ -127,12 +137,33 @@ def run_liggghts(scene, ranks, work):
             "ke": float(last[2]), "cpp": float(last[-1])}
 
 
+# Same physics: the particle count exactly, and at the end of the timed window
+# kinetic energy within 10 % and contacts per particle within 15 % of the peer's.
+# Two chaotic granular runs never agree particle by particle; these bulk
+# measures differ by a few percent between repeats of one code (different
+# summation orders with 2 ranks), and by far more if a force law or a wall were
+# different.
+KE_TOLERANCE, CONTACTS_TOLERANCE = 0.10, 0.15
+
+
+def same_physics(peer, ours):
+    if peer["n"] != ours["n"]:
+        return f"NO (particles {ours['n']} vs {peer['n']})"
+    dke = abs(ours["ke"] - peer["ke"]) / abs(peer["ke"])
+    dcpp = abs(ours["cpp"] - peer["cpp"]) / max(peer["cpp"], 1e-12)
+    if dke > KE_TOLERANCE or dcpp > CONTACTS_TOLERANCE:
+        return f"NO (KE {dke:.1%}, contacts {dcpp:.1%} off)"
+    return f"yes (KE {dke:.1%}, contacts {dcpp:.1%})"
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--scenes", default="rot,box8139,box32556,box130224")
     ap.add_argument("--threads", default="1,2")
     ap.add_argument("--repeats", type=int, default=3)
-    ap.add_argument("--variants", default="peer,default", help="granula variants: peer, default, analytic_disc")
+    ap.add_argument("--variants", default="peer,default",
+                    help="granula variants: peer, default, analytic_disc, liquid_idle (peer + liquid plugins, no liquid), "
+                         "wet (peer + liquid plugins, a water film on every particle)")
     args = ap.parse_args()
     ensure_tools()
     os.makedirs(RESULTS, exist_ok=True)
@@ -156,14 +187,17 @@ def main():
                           f"{r['rss']:.0f} MiB, KE {r['ke']:.6g} J, contacts/particle {r['cpp']:.3f} "
                           f"({time.time() - t0:.0f} s)", flush=True)
             ref = statistics.median(s["rate"] for s in samples["liggghts"])
+            peer_end = samples["liggghts"][-1]
             for code, ss in samples.items():
                 med = statistics.median(s["rate"] for s in ss)
+                same = same_physics(peer_end, ss[-1]) if code in ("peer", "default", "analytic_disc") else "n/a"
                 rows.append({"scene": scene, "threads": threads, "code": code,
                              "median_Mps": round(med, 3), "best_Mps": round(max(s["rate"] for s in ss), 3),
                              "ratio_vs_liggghts": round(med / ref, 3),
                              "peak_rss_MiB": round(max(s["rss"] for s in ss), 1),
                              "n_end": ss[-1]["n"], "ke_end_J": ss[-1]["ke"], "contacts_per_particle": round(ss[-1]["cpp"], 3),
-                             "neighbor_rebuilds": ss[-1].get("rebuilds", ""), "wall_rebuilds": ss[-1].get("wall_rebuilds", "")})
+                             "neighbor_rebuilds": ss[-1].get("rebuilds", ""), "wall_rebuilds": ss[-1].get("wall_rebuilds", ""),
+                             "same_physics": same})
     stamp = time.strftime("%Y-%m-%d")
     csv_path = os.path.join(RESULTS, "bench.csv")
     with open(csv_path, "w", newline="") as f:
@@ -171,12 +205,12 @@ def main():
         w.writeheader()
         w.writerows(rows)
     md = [f"# granula vs LIGGGHTS 3.8.0 ({stamp}, {args.repeats} interleaved repeats, medians)", "",
-          "| scene | threads/ranks | code | M particle-steps/s (median) | best | ratio vs LIGGGHTS | peak RSS MiB | particles at end | KE at end (J) | contacts/particle | rebuilds (list / wall) |",
-          "|---|---|---|---|---|---|---|---|---|---|---|"]
+          "| scene | threads/ranks | code | M particle-steps/s (median) | best | ratio vs LIGGGHTS | peak RSS MiB | particles at end | KE at end (J) | contacts/particle | rebuilds (list / wall) | same physics |",
+          "|---|---|---|---|---|---|---|---|---|---|---|---|"]
     for r in rows:
         md.append(f"| {r['scene']} | {r['threads']} | {r['code']} | {r['median_Mps']} | {r['best_Mps']} | {r['ratio_vs_liggghts']} | "
                   f"{r['peak_rss_MiB']} | {r['n_end']} | {r['ke_end_J']:.6g} | {r['contacts_per_particle']} | "
-                  f"{r['neighbor_rebuilds']} / {r['wall_rebuilds']} |")
+                  f"{r['neighbor_rebuilds']} / {r['wall_rebuilds']} | {r['same_physics']} |")
     open(os.path.join(RESULTS, "bench.md"), "w").write("\n".join(md) + "\n")
     print("\n".join(md))
     print(f"\nwritten: {csv_path} and bench.md")
