@@ -42,7 +42,9 @@ void PairContacts::build(NeighborList& list, const ParticleView& p, double range
   {
     const int t = omp_get_thread_num();
     ThreadBuffer& b = threads_[static_cast<std::size_t>(t)];
-    b.i.clear(); b.j.clear(); b.slot.clear(); b.n.clear(); b.vrel.clear(); b.gap.clear(); b.ended.clear();
+    PairColumns& cols = b.pairs;
+    cols.size = 0;
+    b.ended.clear();
     const std::size_t i0 = n * static_cast<std::size_t>(t) / static_cast<std::size_t>(threads);
     const std::size_t i1 = n * static_cast<std::size_t>(t + 1) / static_cast<std::size_t>(threads);
     row_begin_[static_cast<std::size_t>(t)] = i0;
@@ -59,6 +61,14 @@ void PairContacts::build(NeighborList& list, const ParticleView& p, double range
     for (std::size_t i = i0; i < i1; ++i) {
       const Vec3 xi = x[i];
       const double ri = r[i];
+      cols.reserve(cols.size + static_cast<std::size_t>(off_p[i + 1] - off_p[i]));
+      std::int32_t* out_i = cols.i.get();
+      std::int32_t* out_j = cols.j.get();
+      std::int32_t* out_slot = cols.slot.get();
+      Vec3* out_n = cols.normal.get();
+      Vec3* out_v = cols.v_rel.get();
+      double* out_gap = cols.gap.get();
+      std::size_t c = cols.size;
       for (std::int32_t k = off_p[i]; k < off_p[i + 1]; ++k) {
         const std::int32_t j = nb_p[k];
         const Vec3 d = x[j] - xi;
@@ -77,53 +87,66 @@ void PairContacts::build(NeighborList& list, const ParticleView& p, double range
         const Vec3 nrm = dist > 0.0 ? d / dist : Vec3{0.0, 0.0, 1.0};
         const double gap = dist - ri - r[j];
         const double ci = ri + 0.5 * gap, cj = r[j] + 0.5 * gap;
-        const Vec3 vrel = v[i] - v[j] + cross(w[i], ci * nrm) + cross(w[j], cj * nrm);
-        b.i.push_back(static_cast<std::int32_t>(i));
-        b.j.push_back(j);
-        b.slot.push_back(k);
-        b.n.push_back(nrm);
-        b.gap.push_back(gap);
-        b.vrel.push_back(vrel);
+        out_i[c] = static_cast<std::int32_t>(i);
+        out_j[c] = j;
+        out_slot[c] = k;
+        out_n[c] = nrm;
+        out_gap[c] = gap;
+        out_v[c] = v[i] - v[j] + cross(w[i], ci * nrm) + cross(w[j], cj * nrm);
+        ++c;
         log_contact(i, j, k, gap < 0.0);
       }
+      cols.size = c;
     }
   }
   row_begin_[static_cast<std::size_t>(threads)] = n;
   std::size_t total = 0;
   for (int t = 0; t < threads; ++t) {
     pair_begin_[static_cast<std::size_t>(t)] = total;
-    total += threads_[static_cast<std::size_t>(t)].i.size();
+    total += threads_[static_cast<std::size_t>(t)].pairs.size;
   }
   pair_begin_[static_cast<std::size_t>(threads)] = total;
-  i_.resize(total); j_.resize(total); slot_.resize(total); n_.resize(total); vrel_.resize(total); gap_.resize(total);
-  f_.resize(total); ti_.resize(total); tj_.resize(total);
+  f_.resize(total);
+  ti_.resize(total);
+  tj_.resize(total);
+  for (const auto& b : threads_) ended.insert(ended.end(), b.ended.begin(), b.ended.end());
+  if (threads == 1) {
+    cols_ = &threads_[0].pairs;
+    return;
+  }
+  // Several threads: their blocks, in thread (= row) order, into one batch.
+  merged_.size = 0;
+  merged_.reserve(total);
+  merged_.size = total;
 #pragma omp parallel for num_threads(threads) schedule(static, 1)
   for (int t = 0; t < threads; ++t) {
-    const ThreadBuffer& b = threads_[static_cast<std::size_t>(t)];
-    const std::size_t o = pair_begin_[static_cast<std::size_t>(t)];
-    std::copy(b.i.begin(), b.i.end(), i_.begin() + static_cast<std::ptrdiff_t>(o));
-    std::copy(b.j.begin(), b.j.end(), j_.begin() + static_cast<std::ptrdiff_t>(o));
-    std::copy(b.slot.begin(), b.slot.end(), slot_.begin() + static_cast<std::ptrdiff_t>(o));
-    std::copy(b.n.begin(), b.n.end(), n_.begin() + static_cast<std::ptrdiff_t>(o));
-    std::copy(b.vrel.begin(), b.vrel.end(), vrel_.begin() + static_cast<std::ptrdiff_t>(o));
-    std::copy(b.gap.begin(), b.gap.end(), gap_.begin() + static_cast<std::ptrdiff_t>(o));
+    const PairColumns& b = threads_[static_cast<std::size_t>(t)].pairs;
+    const std::size_t o = pair_begin_[static_cast<std::size_t>(t)], m = b.size;
+    std::copy(b.i.get(), b.i.get() + m, merged_.i.get() + o);
+    std::copy(b.j.get(), b.j.get() + m, merged_.j.get() + o);
+    std::copy(b.slot.get(), b.slot.get() + m, merged_.slot.get() + o);
+    std::copy(b.normal.get(), b.normal.get() + m, merged_.normal.get() + o);
+    std::copy(b.v_rel.get(), b.v_rel.get() + m, merged_.v_rel.get() + o);
+    std::copy(b.gap.get(), b.gap.get() + m, merged_.gap.get() + o);
   }
-  for (const auto& b : threads_) ended.insert(ended.end(), b.ended.begin(), b.ended.end());
+  cols_ = &merged_;
 }
 
 PairBatch PairContacts::batch(NeighborList& list) {
-  const std::size_t m = i_.size();
+  const std::size_t m = size();
   std::memset(static_cast<void*>(f_.data()), 0, m * sizeof(Vec3));
   std::memset(static_cast<void*>(ti_.data()), 0, m * sizeof(Vec3));
   std::memset(static_cast<void*>(tj_.data()), 0, m * sizeof(Vec3));
   PairBatch b;
   b.size = m;
-  b.i = i_.data();
-  b.j = j_.data();
-  b.slot = slot_.data();
-  b.normal = n_.data();
-  b.gap = gap_.data();
-  b.v_rel = vrel_.data();
+  if (m > 0) {
+    b.i = cols_->i.get();
+    b.j = cols_->j.get();
+    b.slot = cols_->slot.get();
+    b.normal = cols_->normal.get();
+    b.gap = cols_->gap.get();
+    b.v_rel = cols_->v_rel.get();
+  }
   b.force = f_.data();
   b.torque_i = ti_.data();
   b.torque_j = tj_.data();
@@ -144,8 +167,10 @@ void PairContacts::scatter(Vec3* force, Vec3* torque, std::size_t /*n_particles*
     b.deferred_j.clear(); b.deferred_f.clear(); b.deferred_t.clear();
     const std::int32_t lo = static_cast<std::int32_t>(row_begin_[static_cast<std::size_t>(t)]);
     const std::int32_t hi = static_cast<std::int32_t>(row_begin_[static_cast<std::size_t>(t) + 1]);
+    const std::int32_t* pi = cols_->i.get();
+    const std::int32_t* pj = cols_->j.get();
     for (std::size_t k = pair_begin_[static_cast<std::size_t>(t)]; k < pair_begin_[static_cast<std::size_t>(t) + 1]; ++k) {
-      const std::int32_t i = i_[k], j = j_[k];
+      const std::int32_t i = pi[k], j = pj[k];
       force[i] += f_[k];
       torque[i] += ti_[k];
       if (j >= lo && j < hi) {
@@ -174,17 +199,18 @@ void PairContacts::scatter(Vec3* force, Vec3* torque, std::size_t /*n_particles*
 void PairContacts::update_records(NeighborList& list) {
   if (!record_.valid()) return;
   HistoryArrays arrays = list.history().arrays();
-  const std::size_t m = i_.size();
+  const std::size_t m = size();
   for (std::size_t k = 0; k < m; ++k) {
-    if (gap_[k] >= 0.0) continue;
-    update_contact_maxima(arrays.slot(record_, slot_[k]), -gap_[k], -dot(f_[k], n_[k]));
+    const double gap = cols_->gap[k];
+    if (gap >= 0.0) continue;
+    update_contact_maxima(arrays.slot(record_, cols_->slot[k]), -gap, -dot(f_[k], cols_->normal[k]));
   }
 }
 
 PairContacts::Totals PairContacts::totals() const {
   Totals t;
-  for (std::size_t k = 0; k < i_.size(); ++k) {
-    if (gap_[k] >= 0.0) continue;
+  for (std::size_t k = 0; k < size(); ++k) {
+    if (cols_->gap[k] >= 0.0) continue;
     ++t.contacts;
     t.force_sum += norm(f_[k]);
   }

@@ -9,6 +9,7 @@
 
 #include "granula/views.hpp"
 #include "neighbor/neighbor_list.hpp"
+#include "sim/pair_columns.hpp"
 #include "sim/contact_log.hpp"
 
 namespace granula::kernel {
@@ -25,7 +26,7 @@ class PairContacts {
 
   // Outputs zeroed, history pointers current.
   PairBatch batch(NeighborList& list);
-  std::size_t size() const { return i_.size(); }
+  std::size_t size() const { return cols_ ? cols_->size : 0; }
 
   // Adds the batch's forces and torques onto the particles (deterministic for a
   // given thread count: the same partition as the build).
@@ -41,18 +42,18 @@ class PairContacts {
 
  private:
   struct ThreadBuffer {
-    std::vector<std::int32_t> i, j, slot;
-    std::vector<Vec3> n, vrel;
-    std::vector<double> gap;
+    PairColumns pairs;
     std::vector<EndedContact> ended;
     std::vector<std::int32_t> deferred_j;
     std::vector<Vec3> deferred_f, deferred_t;
   };
   std::vector<ThreadBuffer> threads_;
   std::vector<std::size_t> row_begin_, pair_begin_;
-  std::vector<std::int32_t> i_, j_, slot_;
-  std::vector<Vec3> n_, vrel_, f_, ti_, tj_;
-  std::vector<double> gap_;
+  // The batch's geometry: thread 0's columns when one thread built it (no
+  // copy), else `merged_`.
+  PairColumns merged_;
+  const PairColumns* cols_ = nullptr;
+  std::vector<Vec3> f_, ti_, tj_;
   PairHistoryId record_;
   const std::uint64_t* ids_ = nullptr;
 };
