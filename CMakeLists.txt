@@ -30,6 +30,10 @@ add_library(granula_warnings INTERFACE)
 target_compile_options(granula_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow=local
   $<$<BOOL:${GRANULA_WERROR}>:-Werror>)
 link_libraries(granula_warnings)
+# sqrt and friends without errno: the compiler may then inline them as single
+# instructions in the contact loops. Results are unchanged (IEEE rounding and
+# NaN/inf stay as they are; only errno is never set, and nothing here reads it).
+add_compile_options(-fno-math-errno)
 
 add_subdirectory(sdk)
 add_subdirectory(kernel)
