@@ -1,0 +1,34 @@
+// SPDX-License-Identifier: MIT
+// Through the real loop with liquid.bridges: two wet pellets at rest, a small
+// gap apart, no gravity. Their initial accelerations must be +-F/m with F from
+// Eq. 10 (written out here), the bridge volume being both particles' liquid
+// (a first bridge takes all of each partner's free liquid).
+#include <cmath>
+
+#include <gtest/gtest.h>
+
+#include "liquid_capillary_common/testing/wet_pair_scene.hpp"
+
+namespace lt = granula::liquid::testing;
+
+TEST(IsraelachviliWetPair, InitialAccelerationIsEq10OverTheMass) {
+  const lt::WetPair w;
+  const double gamma = 75.75e-3;
+  const auto r = lt::run_wet_pair(w, {{"plugin", "liquid.capillary_israelachvili"},
+                                      {"params", {{"surface_tension", gamma}, {"contact_angle", w.contact_angle}}}});
+  const long double pi = 3.141592653589793238462643383279502884L;
+  const long double R = w.radius / 2.0L;  // Eq. 12, equal radii
+  const long double V = 2.0L * w.liquid_per_particle, h = w.gap, theta = w.contact_angle * pi / 180.0L;
+  // Eq. 10 with h the surface gap (PHYSICS.md).
+  const long double F =
+      4.0L * pi * R * gamma * cosl(theta) / (1.0L + 1.0L / (sqrtl(1.0L + 2.0L * V / (pi * R * h * h)) - 1.0L));
+  const long double m = w.density * 4.0L / 3.0L * pi * w.radius * w.radius * w.radius;
+  EXPECT_NEAR(r.mass / static_cast<double>(m), 1.0, 1e-14);
+  // 1e-9: the gap the kernel computes from the CSV positions carries ~1e-18 m
+  // of round-off (1e-12 of the gap), the lent volumes at most 2^-51 relative;
+  // everything else is a few roundings.
+  const double a = static_cast<double>(F / m);
+  EXPECT_NEAR(r.acceleration_i / a, 1.0, 1e-9) << "pulled towards its partner (+x)";
+  EXPECT_NEAR(r.acceleration_j / -a, 1.0, 1e-9) << "and the partner towards it (-x)";
+  EXPECT_NEAR(r.mean_capillary_force / static_cast<double>(F), 1.0, 1e-9);
+}
