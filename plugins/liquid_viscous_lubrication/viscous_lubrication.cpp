@@ -1,0 +1,191 @@
+// SPDX-License-Identifier: MIT
+// liquid.viscous_lubrication: the viscous force of a liquid bridge (coating
+// paper Eqs. 17 and 18), normal and tangential dampers integrated with an
+// exponential, implicit or explicit scheme, for particle pairs and particle-wall
+// contacts while a bridge exists. Plumbing only; the physics is in
+// viscous_lubrication_physics.hpp and liquid_common/lubrication.hpp. Bridges are
+// formed and ruptured by liquid.bridges; this plugin only reads their volume.
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <limits>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include <fmt/format.h>
+
+#include "contact_common/contact_cases.hpp"
+#include "contact_common/effective_properties.hpp"
+#include "granula/granula.hpp"
+#include "liquid_bridges/bridge_state.hpp"
+#include "viscous_lubrication_physics.hpp"
+
+namespace granula::viscous {
+
+namespace {
+
+liquid::DamperScheme parse_scheme(const std::string& s) {
+  if (s == "exponential") return liquid::DamperScheme::kExponential;
+  if (s == "implicit") return liquid::DamperScheme::kImplicit;
+  if (s == "explicit") return liquid::DamperScheme::kExplicit;
+  throw std::runtime_error("params/scheme: expected \"exponential\", \"implicit\" or \"explicit\", found \"" + s + "\"");
+}
+
+constexpr std::uint64_t kNever = std::numeric_limits<std::uint64_t>::max();
+
+// Sum and count of the per-contact magnitudes of one batch; a negative entry
+// marks a contact without a bridge. Serial, so the observable is the same for
+// every thread count.
+void add_magnitudes(const std::vector<double>& magnitudes, double& sum, std::size_t& count) {
+  for (const double m : magnitudes) {
+    if (m < 0.0) continue;
+    sum += m;
+    ++count;
+  }
+}
+
+}  // namespace
+
+class ViscousLubricationPlugin final : public Plugin {
+ public:
+  explicit ViscousLubricationPlugin(const CreateArgs& args) {
+    const nlohmann::json p = parse_params(args);
+    params_.viscosity = param<double>(p, "viscosity");
+    params_.min_gap_fraction = param<double>(p, "min_gap_fraction");
+    params_.scheme = parse_scheme(param<std::string>(p, "scheme"));
+  }
+
+  void declare(Declarations& d) override {
+    // Required, not provided: without liquid.bridges in the pipeline the scene
+    // is refused with a message naming the missing field.
+    d.particle_scalar(liquid::kLiquidVolumeField, FieldUse::kRequire, 0.0, "m^3");
+    pair_bridge_ = d.pair_history(liquid::kBridgeHistory, liquid::BridgeLayout::kWidth, false);
+    wall_bridge_ = d.wall_history(liquid::kBridgeHistory, liquid::BridgeLayout::kWidth);
+    mean_force_ = d.observable("mean_viscous_force", "N");
+  }
+
+  // The explicit limit 2 m*/c_n at h_min for the lightest, most damped case
+  // (every species pair at its extreme radii, every species at every wall
+  // material): a hard limit for the explicit scheme; for the stable schemes,
+  // which have no limit, the same number (twice the damper's relaxation time
+  // m*/c_n) as a time scale: a dt above it is stable but damps in one step.
+  void report_time_step(const SetupContext& ctx, TimeStepReport& report) const override {
+    double worst = INFINITY;
+    std::string label;
+    for (const contact::ContactCase& k : contact::contact_cases(ctx)) {
+      const double limit = explicit_normal_step_limit(params_, k.r_eff, k.m_eff);
+      if (limit < worst) {
+        worst = limit;
+        label = k.label;
+      }
+    }
+    if (!std::isfinite(worst)) return;
+    const std::string what = fmt::format("lubrication damper 2 m*/c_n at h_min = {:g} R (Eq. 17), {}",
+                                         params_.min_gap_fraction, label);
+    if (params_.scheme == liquid::DamperScheme::kExplicit) {
+      report.limit(worst, ("explicit " + what).c_str());
+    } else {
+      report.time_scale(worst, what.c_str());
+    }
+  }
+
+  void pair_forces(const StepContext& ctx, PairBatch& b) override {
+    const ParticleView& p = ctx.particles;
+    const double dt = ctx.dt;
+    const ViscousParams params = params_;
+    const PairHistoryId bridge = pair_bridge_;
+    pair_magnitude_.resize(b.size);
+    double* magnitude = pair_magnitude_.data();
+    const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(b.size);
+    const int team = team_size(ctx.threads, b.size);
+#pragma omp parallel for schedule(static) num_threads(team) if (team > 1)
+    for (std::ptrdiff_t k = 0; k < n; ++k) {
+      // Dry pair (or a wet pair without a bridge): the fast path.
+      if (!(b.history.slot(bridge, b.slot[k])[liquid::BridgeLayout::kVolume] > 0.0)) {
+        magnitude[k] = -1.0;
+        continue;
+      }
+      const std::int32_t i = b.i[k];
+      const std::int32_t j = b.j[k];
+      const double gap = b.gap[k];
+      ViscousContact s;
+      s.n = b.normal[k];
+      s.gap = gap;
+      s.v_rel = b.v_rel[k];
+      s.r_eff = contact::reduced(p.radius[i], p.radius[j]);  // Eq. 12
+      s.m_normal = contact::reduced(p.mass[i], p.mass[j]);
+      s.c_i = p.radius[i] + 0.5 * gap;
+      s.c_j = p.radius[j] + 0.5 * gap;
+      s.m_tangential = tangential_mass(p.mass[i], p.inertia[i], s.c_i, p.mass[j], p.inertia[j], s.c_j);
+      const ViscousForces f = viscous_force(params, s, dt);
+      b.force[k] += f.force;
+      b.torque_i[k] += f.torque_i;
+      b.torque_j[k] += f.torque_j;
+      magnitude[k] = norm(f.force);
+    }
+    pair_step_ = ctx.step;
+  }
+
+  void wall_forces(const StepContext& ctx, WallBatch& b) override {
+    const ParticleView& p = ctx.particles;
+    const double dt = ctx.dt;
+    const ViscousParams params = params_;
+    const PairHistoryId bridge = wall_bridge_;
+    wall_magnitude_.resize(b.size);
+    double* magnitude = wall_magnitude_.data();
+    const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(b.size);
+    const int team = team_size(ctx.threads, b.size);
+#pragma omp parallel for schedule(static) num_threads(team) if (team > 1)
+    for (std::ptrdiff_t k = 0; k < n; ++k) {
+      if (!(b.history.slot(bridge, b.slot[k])[liquid::BridgeLayout::kVolume] > 0.0)) {
+        magnitude[k] = -1.0;
+        continue;
+      }
+      const std::int32_t i = b.particle[k];
+      const double r = p.radius[i];
+      const double gap = b.gap[k];
+      ViscousContact s;
+      s.n = b.normal[k];
+      s.gap = gap;
+      s.v_rel = b.v_rel[k];
+      s.r_eff = r;  // a wall is a sphere of infinite radius and mass (Eq. 12)
+      s.m_normal = p.mass[i];
+      s.c_i = r + 0.5 * gap;
+      s.m_tangential = wall_tangential_mass(p.mass[i], p.inertia[i], s.c_i);
+      const ViscousForces f = viscous_force(params, s, dt);
+      b.force[k] += f.force;
+      b.torque[k] += f.torque_i;
+      magnitude[k] = norm(f.force);
+    }
+    wall_step_ = ctx.step;
+  }
+
+  // Mean |F| over the pair and wall contacts that had a bridge at the last
+  // force evaluation (0 when there were none).
+  void observe(const StepContext& ctx, ObservableSink& sink) override {
+    double sum = 0.0;
+    std::size_t count = 0;
+    if (pair_step_ == ctx.step) add_magnitudes(pair_magnitude_, sum, count);
+    if (wall_step_ == ctx.step) add_magnitudes(wall_magnitude_, sum, count);
+    sink.set(mean_force_, count ? sum / static_cast<double>(count) : 0.0);
+  }
+
+ private:
+  ViscousParams params_;
+  PairHistoryId pair_bridge_;
+  PairHistoryId wall_bridge_;
+  ObservableId mean_force_;
+  // |F| per batch entry of the last call, -1 without a bridge; the step of that
+  // call (the kernel skips a plugin whose batch is empty, leaving these stale).
+  std::vector<double> pair_magnitude_;
+  std::vector<double> wall_magnitude_;
+  std::uint64_t pair_step_ = kNever;
+  std::uint64_t wall_step_ = kNever;
+};
+
+}  // namespace granula::viscous
+
+GRANULA_PLUGIN(granula::viscous::ViscousLubricationPlugin, "liquid.viscous_lubrication", "1.0.0",
+               granula::kRolePairForce | granula::kRoleWallForce,
+               "Viscous lubrication force of liquid bridges (Eqs. 17, 18) with exponential, implicit or explicit damper schemes")
