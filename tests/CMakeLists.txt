@@ -15,27 +15,32 @@ function(granula_add_test name)
   if(NOT ARG_TIMEOUT)
     set(ARG_TIMEOUT 300)
   endif()
+  # gtest_discover_tests re-splits every list it forwards, so several labels
+  # would arrive as one label and stray property names. They go as one label
+  # joined by commas instead: ctest -L/-LE take regular expressions, so
+  # `ctest -L physics` and `ctest -LE long` still select by any of them.
+  string(JOIN "," labels ${ARG_LABELS})
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60
-    PROPERTIES TIMEOUT ${ARG_TIMEOUT} LABELS "${ARG_LABELS}")
+    PROPERTIES TIMEOUT ${ARG_TIMEOUT} LABELS "${labels}")
 endfunction()
 set(GRANULA_ADD_TEST_DEFINED ON PARENT_SCOPE)
 
-file(GLOB test_dirs LIST_DIRECTORIES true CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*")
-list(SORT test_dirs)
-foreach(dir IN LISTS test_dirs)
-  if(IS_DIRECTORY "${dir}" AND EXISTS "${dir}/CMakeLists.txt")
-    add_subdirectory("${dir}")
-  endif()
+# Globbing the CMakeLists.txt files themselves (not the folders) makes a build
+# notice a test folder whose CMakeLists.txt appeared after the folder did.
+file(GLOB test_lists CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*/CMakeLists.txt")
+list(SORT test_lists)
+foreach(list_file IN LISTS test_lists)
+  get_filename_component(dir "${list_file}" DIRECTORY)
+  add_subdirectory("${dir}")
 endforeach()
 
 # Plugin tests live beside each plugin (plugins/<name>/tests/CMakeLists.txt) and
 # are added here, where granula_add_test exists.
-file(GLOB plugin_test_dirs LIST_DIRECTORIES true CONFIGURE_DEPENDS "${CMAKE_SOURCE_DIR}/plugins/*/tests")
-list(SORT plugin_test_dirs)
-foreach(dir IN LISTS plugin_test_dirs)
-  if(EXISTS "${dir}/CMakeLists.txt")
-    get_filename_component(plugin_dir "${dir}" DIRECTORY)
-    get_filename_component(plugin_name "${plugin_dir}" NAME)
-    add_subdirectory("${dir}" "${CMAKE_BINARY_DIR}/plugin_tests/${plugin_name}")
-  endif()
+file(GLOB plugin_test_lists CONFIGURE_DEPENDS "${CMAKE_SOURCE_DIR}/plugins/*/tests/CMakeLists.txt")
+list(SORT plugin_test_lists)
+foreach(list_file IN LISTS plugin_test_lists)
+  get_filename_component(dir "${list_file}" DIRECTORY)
+  get_filename_component(plugin_dir "${dir}" DIRECTORY)
+  get_filename_component(plugin_name "${plugin_dir}" NAME)
+  add_subdirectory("${dir}" "${CMAKE_BINARY_DIR}/plugin_tests/${plugin_name}")
 endforeach()
