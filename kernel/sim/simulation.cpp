@@ -93,6 +93,7 @@ void Simulation::initialize() {
   check_needs();
   Setup ctx(*this);
   for (auto& slot : plugins_) call_plugin(slot, "setup", [&](Plugin& p) { p.setup(ctx); });
+  store_.refresh_inverse_mass(settings_.threads);  // set-up may have set masses (wet particles)
   collect_time_steps();
   walls_.set_time(time_);
   const double range = interaction_range();
@@ -246,7 +247,7 @@ void Simulation::compute_forces(double range) {
     for (auto& slot : plugins_)
       if (slot.has(kRoleProcess)) call_plugin(slot, "after_forces", [&](Plugin& p) { p.after_forces(ctx, pb, wb, editor); });
     defer_edits(std::move(editor));
-    store_.refresh_inverse_mass(settings_.threads);  // a process may change mass or inertia
+    if (mass_changes_) store_.refresh_inverse_mass(settings_.threads);
     stage_times_.processes += seconds_since(t0);
   }
 }
@@ -287,9 +288,9 @@ void Simulation::step() {
       deferred_editor_.reset();
     }
     apply_edits(editor);
-    // A source may change mass or inertia in place (appended particles get their
-    // inverses on insertion).
-    if (roles_ & kRoleSource) store_.refresh_inverse_mass(settings_.threads);
+    // Appended particles got their inverses on insertion; in-place changes of
+    // mass need a refresh (declared by the plugin that makes them).
+    if (mass_changes_) store_.refresh_inverse_mass(settings_.threads);
   }
   stage_times_.sources += seconds_since(t0);
   // 2. first half kick and drift; walls follow their motion exactly.
@@ -311,7 +312,7 @@ void Simulation::step() {
     for (auto& slot : plugins_)
       if (slot.has(kRoleProcess)) call_plugin(slot, "after_integration", [&](Plugin& p) { p.after_integration(ctx, editor); });
     defer_edits(std::move(editor));
-    store_.refresh_inverse_mass(settings_.threads);  // a process may change mass or inertia
+    if (mass_changes_) store_.refresh_inverse_mass(settings_.threads);
     stage_times_.processes += seconds_since(t0);
   }
   particle_steps_ += store_.size();

@@ -48,6 +48,7 @@ class Simulation::Declarer final : public Declarations {
   ObservableId observable(const char* name, const char* unit) override {
     return sim_.observables_.add(name, unit ? unit : "");
   }
+  void changes_particle_mass() override { sim_.mass_changes_ = true; }
 
  private:
   void provided(const std::string& key) { sim_.provided_fields_.push_back(key); }

@@ -15,6 +15,7 @@
 #include <algorithm>
 #include <cstddef>
 #include <cstdint>
+#include <numbers>
 #include <vector>
 
 #include "granula/views.hpp"
@@ -44,6 +45,12 @@ struct LifecycleResult {
   double rounding_residue = 0.0;    // exact residue of rupture additions (volume_rules.hpp)
 };
 
+// An upper bound of Eq. 13 without the cube root: a shell of thickness h holds
+// V = 4/3 pi ((r + h)^3 - r^3) >= 4 pi r^2 h, so h0 <= V / (4 pi r^2). Pairs whose
+// gap exceeds the bounds' sum cannot form a bridge, and most pairs in range
+// are such pairs: they skip the exact films.
+inline double film_bound(double liquid, double r) { return liquid / (4.0 * std::numbers::pi * r * r); }
+
 // Film thickness of a wall cell (Eq. 14); an unbounded wall carries no film.
 inline double cell_film(const LiquidArrays& a, std::int32_t e) {
   const double area = a.cell_area[e];
@@ -59,39 +66,38 @@ class BridgeLifecycle {
     LifecycleResult res;
     count_bridges(pairs, pair_bridge, walls, wall_bridge, a, res);
     for (std::size_t k = 0; k < pairs.size; ++k) {
-      double& vb = pairs.history.slot(pair_bridge, pairs.slot[k])[BridgeLayout::kVolume];
+      double* bridge = pairs.history.slot(pair_bridge, pairs.slot[k]);
       const auto i = static_cast<std::size_t>(pairs.i[k]), j = static_cast<std::size_t>(pairs.j[k]);
       double& li = a.particle_liquid[i];
       double& lj = a.particle_liquid[j];
-      if (vb > 0.0) {
-        const double h_rup = rupture_distance(vb, theta_);  // Eq. 15
-        if (pairs.gap[k] > h_rup) {
-          rupture(vb, li, lj, count_[i], count_[j], res);
+      const double gap = pairs.gap[k];
+      if (bridge[BridgeLayout::kVolume] > 0.0) {
+        if (gap > bridge[BridgeLayout::kRuptureDistance]) {
+          rupture(bridge, li, lj, count_[i], count_[j], res);
           continue;
         }
-        keep(vb, h_rup, res);
-      } else if ((li > 0.0 || lj > 0.0) &&
-                 bridge_forms(pairs.gap[k], particle_film_thickness(li, a.radius[i]),
-                              particle_film_thickness(lj, a.radius[j]))) {
-        form(vb, li, lj, count_[i], count_[j], res);
+        keep(bridge, res);
+      } else if ((li > 0.0 || lj > 0.0) && gap < film_bound(li, a.radius[i]) + film_bound(lj, a.radius[j]) &&
+                 bridge_forms(gap, particle_film_thickness(li, a.radius[i]), particle_film_thickness(lj, a.radius[j]))) {
+        form(bridge, li, lj, count_[i], count_[j], res);
       }
     }
     for (std::size_t k = 0; k < walls.size; ++k) {
-      double& vb = walls.history.slot(wall_bridge, walls.slot[k])[BridgeLayout::kVolume];
+      double* bridge = walls.history.slot(wall_bridge, walls.slot[k]);
       const auto i = static_cast<std::size_t>(walls.particle[k]);
       const std::int32_t e = walls.element[k];
       double& li = a.particle_liquid[i];
       double& lc = a.cell_liquid[e];
-      if (vb > 0.0) {
-        const double h_rup = rupture_distance(vb, theta_);  // Eq. 15
-        if (walls.gap[k] > h_rup) {
-          rupture(vb, li, lc, count_[i], cell_count_[static_cast<std::size_t>(e)], res);
+      const double gap = walls.gap[k];
+      if (bridge[BridgeLayout::kVolume] > 0.0) {
+        if (gap > bridge[BridgeLayout::kRuptureDistance]) {
+          rupture(bridge, li, lc, count_[i], cell_count_[static_cast<std::size_t>(e)], res);
           continue;
         }
-        keep(vb, h_rup, res);
-      } else if ((li > 0.0 || lc > 0.0) &&
-                 bridge_forms(walls.gap[k], particle_film_thickness(li, a.radius[i]), cell_film(a, e))) {
-        form(vb, li, lc, count_[i], cell_count_[static_cast<std::size_t>(e)], res);
+        keep(bridge, res);
+      } else if ((li > 0.0 || lc > 0.0) && gap < film_bound(li, a.radius[i]) + cell_film(a, e) &&
+                 bridge_forms(gap, particle_film_thickness(li, a.radius[i]), cell_film(a, e))) {
+        form(bridge, li, lc, count_[i], cell_count_[static_cast<std::size_t>(e)], res);
       }
     }
     return res;
@@ -120,24 +126,27 @@ class BridgeLifecycle {
     }
   }
 
-  static void keep(double vb, double h_rup, LifecycleResult& res) {
+  static void keep(const double* bridge, LifecycleResult& res) {
     ++res.bridges;
-    res.bridge_volume += vb;
-    res.max_rupture_distance = std::max(res.max_rupture_distance, h_rup);
+    res.bridge_volume += bridge[BridgeLayout::kVolume];
+    res.max_rupture_distance = std::max(res.max_rupture_distance, bridge[BridgeLayout::kRuptureDistance]);
   }
 
-  void form(double& vb, double& li, double& lj, int& ni, int& nj, LifecycleResult& res) const {
+  void form(double* bridge, double& li, double& lj, int& ni, int& nj, LifecycleResult& res) const {
     const BridgeFormation f = form_bridge(li, ni, lj, nj);
     if (!(f.bridge_volume > 0.0)) return;  // nothing to lend (round-off of a vanishing film)
-    apply_formation(f, li, lj, vb);
+    apply_formation(f, li, lj, bridge[BridgeLayout::kVolume]);
+    bridge[BridgeLayout::kRuptureDistance] = rupture_distance(bridge[BridgeLayout::kVolume], theta_);  // Eq. 15
     ++ni;
     ++nj;
     ++res.formed;
-    keep(vb, rupture_distance(vb, theta_), res);
+    keep(bridge, res);
   }
 
-  static void rupture(double& vb, double& li, double& lj, int& ni, int& nj, LifecycleResult& res) {
+  static void rupture(double* bridge, double& li, double& lj, int& ni, int& nj, LifecycleResult& res) {
+    double& vb = bridge[BridgeLayout::kVolume];
     const RuptureResidue r = apply_rupture(rupture_bridge(vb), vb, li, lj);
+    bridge[BridgeLayout::kRuptureDistance] = 0.0;
     res.rounding_residue += r.at_i + r.at_j;
     --ni;
     --nj;

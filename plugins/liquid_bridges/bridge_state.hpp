@@ -28,10 +28,13 @@ inline constexpr const char* kDriedVolumeField = "dried_volume";        // parti
 inline constexpr const char* kLiquidDriedField = "liquid_dried";        // particle and wall element, m^3
 inline constexpr const char* kBridgeHistory = "liquid_bridge";          // pair and wall history
 
-// Bridge history: one double per pair (or particle-wall contact) slot.
+// Bridge history: two doubles per pair (or particle-wall contact) slot. The
+// volume is fixed from formation to rupture, so its rupture distance (a cube
+// root) is computed once, at formation, and kept beside it.
 struct BridgeLayout {
-  static constexpr int kWidth = 1;
-  static constexpr int kVolume = 0;  // m^3; > 0 while the bridge exists
+  static constexpr int kWidth = 2;
+  static constexpr int kVolume = 0;           // m^3; > 0 while the bridge exists
+  static constexpr int kRuptureDistance = 1;  // m; h_rup of Eq. 15 for that volume
 };
 
 }  // namespace granula::liquid

@@ -44,6 +44,7 @@ class CoatingDrying final : public Plugin {
     cell_liquid_dried_ = d.wall_scalar(kLiquidDriedField, FieldUse::kProvide, 0.0, "m^3");
     obs_dried_ = d.observable("liquid_dried", "m^3");
     obs_layer_ = d.observable("mean_dry_layer_thickness", "m");
+    d.changes_particle_mass();  // Eqs. 19 and 28, every step
   }
 
   void setup(const SetupContext& ctx) override {

@@ -139,7 +139,7 @@ inline std::unique_ptr<Batches> make_pair_batch(const RecordingDeclarations& d, 
   auto b = std::make_unique<Batches>();
   b->fill(entries, false);
   b->history = std::make_unique<HistoryTable>(d.pair_histories, entries.size());
-  for (std::size_t k = 0; k < entries.size(); ++k) b->history->field(0)[k] = entries[k].volume;
+  for (std::size_t k = 0; k < entries.size(); ++k) b->history->field(0)[k * BridgeLayout::kWidth + BridgeLayout::kVolume] = entries[k].volume;
   PairBatch& p = b->pairs;
   p.size = entries.size();
   p.i = b->i.data();
@@ -161,7 +161,7 @@ inline std::unique_ptr<Batches> make_wall_batch(const RecordingDeclarations& d, 
   auto b = std::make_unique<Batches>();
   b->fill(entries, true);
   b->history = std::make_unique<HistoryTable>(d.wall_histories, entries.size());
-  for (std::size_t k = 0; k < entries.size(); ++k) b->history->field(0)[k] = entries[k].volume;
+  for (std::size_t k = 0; k < entries.size(); ++k) b->history->field(0)[k * BridgeLayout::kWidth + BridgeLayout::kVolume] = entries[k].volume;
   WallBatch& w = b->walls;
   w.size = entries.size();
   w.particle = b->particle.data();

@@ -13,6 +13,7 @@
 
 #include <gtest/gtest.h>
 
+#include "liquid_bridges/bridge_state.hpp"
 #include "viscous_fake_host.hpp"
 
 namespace gt = granula::contact::testing;
@@ -48,7 +49,7 @@ Trajectory run(granula::Plugin& plugin, const gvt::RecordingDeclarations& d, dou
   ctx.dt = dt;
   ctx.particles = p;
   gvt::Histories histories(d, 1);
-  histories.field(1)[0] = 1e-9;  // the wall bridge
+  histories.field(1)[granula::liquid::BridgeLayout::kVolume] = 1e-9;  // the wall bridge (slot 0)
   const std::int32_t particle = 0, element = 0, slot = 0;
   const Vec3 wall_w;
   Vec3 v_rel, force, torque;

@@ -136,8 +136,8 @@ TEST_F(ViscousPlugin, PairAndWallBatchesActOnlyWhileABridgeExists) {
   const Vec3 preset{1e-3, -2e-3, 3e-3};  // another plugin's contribution, kept (+=)
   std::vector<Vec3> force(3, preset), torque_i(3, preset), torque_j(3, preset);
   gvt::Histories histories(d, 3);
-  histories.field(0)[2] = 1e-9;  // slot of pair 0-1
-  histories.field(0)[1] = 4e-9;  // slot of pair 1-2
+  histories.field(0)[2 * granula::liquid::BridgeLayout::kWidth] = 1e-9;  // volume of slot 2, pair 0-1
+  histories.field(0)[1 * granula::liquid::BridgeLayout::kWidth] = 4e-9;  // volume of slot 1, pair 1-2
   granula::PairBatch b;
   b.size = 3;
   b.i = is.data();
@@ -202,7 +202,7 @@ TEST_F(ViscousPlugin, PairAndWallBatchesActOnlyWhileABridgeExists) {
   w.force = wforce.data();
   w.torque = wtorque.data();
   w.history = histories.arrays();
-  histories.field(1)[0] = 2e-9;
+  histories.field(1)[granula::liquid::BridgeLayout::kVolume] = 2e-9;  // slot 0
   p->wall_forces(ctx, w);
   gv::ViscousContact s;
   s.n = wnormals[0];

@@ -304,6 +304,34 @@ TEST(CoatingRun, DryScenesAreLeftUntouched) {
   EXPECT_EQ(observable(*sim, "mean_dry_layer_thickness"), 0.0);
 }
 
+// The kernel integrates with inverse masses it refreshes only after the stages
+// of a plugin that declared changes_particle_mass(). A wet pellet in free fall
+// whose film dries (its mass falling by 1 % over the run) must still fall at
+// at g: the gravity force m g and the refreshed 1/m cancel, up to the one
+// half kick per step that uses the force of the mass before that step's
+// drying, a relative error of at most the mass change of one step,
+// delta = 1 % x dt / 0.08 s = 1.25e-5. A stale inverse (the dry mass after
+// set-up, or never refreshed) would make it fall at (m_now / m_stale) g, off by
+// up to 1e-2: a thousand times the bound.
+TEST(CoatingRun, AParticleWhoseMassChangesStillFallsAtG) {
+  const auto dir = granula::test::scratch_dir("fall");
+  const double dt = 1e-4, g = 9.81;
+  const std::uint64_t steps = 1000;
+  json doc = resting_pellet_scene(dir, dt, steps);
+  const double v_liquid = 0.01 * kRhoP / kRhoL * 4.0 / 3.0 * kPi * kRadius * kRadius * kRadius;  // 1 % of the mass
+  // Fast drying: the whole film dries in 0.08 s, within the 0.1 s of the run.
+  doc["pipeline"] = json::array({{{"plugin", "body.gravity"}, {"params", {{"g", {0, 0, -g}}}}}, bridges(v_liquid),
+                                 drying(v_liquid * kRhoL / 0.08, 0.0)});
+  auto sim = granula::test::build(doc, dir);
+  const double m0 = sim->store().mass[0];
+  while (sim->step_index() < steps) sim->step();
+  const double t = sim->time();
+  EXPECT_LT(sim->store().mass[0], 0.995 * m0);  // the film did dry
+  const double delta = 0.01 * dt / 0.08;
+  EXPECT_NEAR(sim->store().position[0].z, -0.5 * g * t * t, delta * 0.5 * g * t * t);
+  EXPECT_NEAR(sim->store().velocity[0].z, -g * t, delta * g * t);
+}
+
 TEST(CoatingRun, DescriptorSchemaAndReadme) {
   const gt::LoadedPlugin plugin = gt::load_plugin(std::string(GRANULA_TEST_PLUGIN_DIR) + "/process_coating_drying.so");
   const granula::Descriptor& d = *plugin.descriptor;

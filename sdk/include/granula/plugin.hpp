@@ -50,6 +50,12 @@ class GRANULA_VISIBLE Declarations {
   virtual void material_property(const char* name, const char* unit) = 0;
   // A scalar the plugin reports at output times, as a column of timeseries.csv.
   virtual ObservableId observable(const char* name, const char* unit) = 0;
+  // The plugin changes particles' mass, inertia or radius in place, in a source
+  // or process stage (coating growth, say). Only then does the kernel refresh
+  // what it derives from them (the inverse masses) after those stages, so
+  // scenes without such a plugin pay nothing. Appended at the end of the
+  // interface: plugins built before it existed never call it.
+  virtual void changes_particle_mass() {}
 
  protected:
   ~Declarations() = default;

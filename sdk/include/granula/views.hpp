@@ -36,8 +36,9 @@ struct ParticleView {
   Vec3* force = nullptr;   // body forces accumulate here (+=)
   Vec3* torque = nullptr;
   // Radius, mass and inertia may be changed by source and process stages only
-  // (coating growth, say): the kernel refreshes what it derives from them after
-  // those stages. A force stage must not write them.
+  // (coating growth, say), by a plugin that declared
+  // Declarations::changes_particle_mass(): the kernel refreshes what it derives
+  // from them after those stages. A force stage must not write them.
   double* radius = nullptr;   // mechanical (contact) radius
   double* mass = nullptr;
   double* inertia = nullptr;  // moment of inertia about the centre (sphere: 0.4 m r^2)
