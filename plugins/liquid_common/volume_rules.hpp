@@ -38,18 +38,23 @@
 // next transaction that touches the same partners; a parallel batch collects
 // formation/rupture events and applies them in one serial pass.
 #include <algorithm>
+#include <bit>
+#include <cstdint>
 #include <cmath>
 #include <limits>
 
 namespace granula::liquid {
 
 // Unit in the last place of a finite v >= 0: 2^(ilogb(v) - 52), or the
-// smallest subnormal for v = 0 and subnormal v.
+// smallest subnormal for v = 0 and subnormal v. Read off the exponent bits:
+// these run once per particle and step in the drying, where ilogb and ldexp
+// (library calls) would cost more than the rest of the update.
 inline double ulp_of(double v) {
   constexpr double kFinest = std::numeric_limits<double>::denorm_min();
   if (!(v > 0.0)) return kFinest;
-  const double u = std::ldexp(1.0, std::ilogb(v) - 52);
-  return u > kFinest ? u : kFinest;
+  const std::uint64_t biased = (std::bit_cast<std::uint64_t>(v) >> 52) & 0x7ff;  // v finite: < 0x7ff
+  if (biased <= 53) return biased <= 1 ? kFinest : std::bit_cast<double>(std::uint64_t{1} << (biased - 1));
+  return std::bit_cast<double>((biased - 52) << 52);
 }
 
 // The grid step q of a formation lending up to `largest_share` from partners
@@ -62,8 +67,23 @@ inline double formation_quantum(double largest_share, double liquid_i, double li
   return std::max({2.0 * ulp_of(largest_share), ulp_of(liquid_i), ulp_of(liquid_j)});
 }
 
-// x rounded down to a multiple of the power of two q (x / q and k q are exact).
-inline double round_down_to_quantum(double x, double q) { return std::floor(x / q) * q; }
+// x >= 0 rounded down to a multiple of the power of two q: floor(x / q) q,
+// done by clearing the mantissa bits of x below q (no division, no library
+// floor). x below q gives 0.
+inline double round_down_to_quantum(double x, double q) {
+  if (!(x >= q)) return 0.0;
+  const auto exponent = [](double v) {  // of a normal or subnormal v > 0, as 2^e of its leading bit
+    const std::uint64_t bits = std::bit_cast<std::uint64_t>(v);
+    const int biased = static_cast<int>((bits >> 52) & 0x7ff);
+    if (biased > 0) return biased - 1075 + 52;
+    return static_cast<int>(std::bit_width(bits & ((std::uint64_t{1} << 52) - 1))) - 1 - 1074;
+  };
+  const int keep = exponent(x) - exponent(q);  // mantissa bits of x at or above q, below the leading one
+  const int frac = std::bit_cast<std::uint64_t>(x) >> 52 & 0x7ff ? 52 : exponent(x) + 1074;  // bits below the leading one
+  if (keep >= frac) return x;  // q is at or below x's ulp: x is on the grid
+  const std::uint64_t drop = static_cast<std::uint64_t>(frac - keep);
+  return std::bit_cast<double>(std::bit_cast<std::uint64_t>(x) & ~((std::uint64_t{1} << drop) - 1));
+}
 
 // A volume a partner can lend: finite and positive, else 0.
 inline constexpr double free_liquid(double volume) {

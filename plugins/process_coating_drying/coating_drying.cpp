@@ -120,12 +120,20 @@ class CoatingDrying final : public Plugin {
       liquid[i] = film.liquid;
       liquid_dried[i] = film.liquid_dried;
       dried[i] = film.dried_volume;
-      const CoatedBody b = coated_body(initial[i], film.dried_volume, film.liquid, rho_core[s], rho_coat[s], rho_l);
-      // The radius changes only when coating formed: with alpha = 0 (or
-      // nothing dried) the particle keeps its radius bit for bit.
-      if (r > 0.0 && alpha > 0.0) p.radius[i] = b.radius;
-      p.mass[i] = b.mass;
-      p.inertia[i] = inertia_of_sphere(b.mass, p.radius[i]);
+      // The radius (Eq. 28, a cube root) changes only when coating formed:
+      // with alpha = 0 (or nothing dried) the particle keeps its radius bit for
+      // bit, and the step costs no root.
+      if (r > 0.0 && alpha > 0.0) {
+        const CoatedBody b = coated_body(initial[i], film.dried_volume, film.liquid, rho_core[s], rho_coat[s], rho_l);
+        p.radius[i] = b.radius;
+        p.mass[i] = b.mass;
+        p.inertia[i] = b.inertia;
+      } else {
+        const double m = liquid::particle_mass(initial[i], initial[i] + film.dried_volume, film.liquid, rho_core[s],
+                                               rho_coat[s], rho_l);
+        p.mass[i] = m;
+        p.inertia[i] = inertia_of_sphere(m, p.radius[i]);
+      }
     }
   }
 
