@@ -111,7 +111,8 @@ class LiquidBridges final : public Plugin {
     ruptured_ += r.ruptured;
     bridges_ = r.bridges;
     bridge_volume_ = r.bridge_volume;
-    range_ = std::max(range_, (1.0 + kRuptureMargin) * r.max_rupture_distance + kMotionSteps * ctx.dt * max_speed_);
+    if (bridges_ > 0)
+      range_ = std::max(range_, (1.0 + kRuptureMargin) * r.max_rupture_distance + kMotionSteps * ctx.dt * max_speed(p));
   }
 
   void observe(const StepContext& ctx, ObservableSink& sink) override {
@@ -150,13 +151,12 @@ class LiquidBridges final : public Plugin {
   // bridges up to their rupture distance. Returns whether any liquid exists.
   bool update_range(const ParticleView& p, const WallElementView& we) {
     const double* liquid = p.scalar(liquid_);
-    double max_liquid = 0.0, min_radius = std::numeric_limits<double>::infinity(), max_v2 = 0.0;
-    for (std::size_t i = 0; i < p.size; ++i) {
-      max_liquid = std::max(max_liquid, liquid[i]);
-      min_radius = std::min(min_radius, p.radius[i]);
-      max_v2 = std::max(max_v2, norm2(p.velocity[i]));
-    }
-    max_speed_ = std::sqrt(max_v2);
+    // One pass over the liquid alone while the particles are dry (the cost of
+    // an idle liquid model); the radii only matter once there is liquid.
+    double max_liquid = 0.0, min_radius = std::numeric_limits<double>::infinity();
+    for (std::size_t i = 0; i < p.size; ++i) max_liquid = std::max(max_liquid, liquid[i]);
+    if (max_liquid > 0.0)
+      for (std::size_t i = 0; i < p.size; ++i) min_radius = std::min(min_radius, p.radius[i]);
     double max_cell_film = 0.0, cell_total = 0.0;
     if (we.size > 0) {
       const double* cell = we.scalar(cell_liquid_);
@@ -167,9 +167,16 @@ class LiquidBridges final : public Plugin {
     }
     // Eq. 13 grows with the liquid and shrinks with the radius: h0(max V, min r)
     // bounds every particle's film.
-    const double max_film = p.size > 0 ? particle_film_thickness(max_liquid, min_radius) : 0.0;
+    const double max_film = max_liquid > 0.0 ? particle_film_thickness(max_liquid, min_radius) : 0.0;
     range_ = max_film + std::max(max_film, max_cell_film);
     return max_liquid > 0.0 || cell_total > 0.0;
+  }
+
+  // The fastest particle's speed, for the rupture margin (only while bridges exist).
+  static double max_speed(const ParticleView& p) {
+    double max_v2 = 0.0;
+    for (std::size_t i = 0; i < p.size; ++i) max_v2 = std::max(max_v2, norm2(p.velocity[i]));
+    return std::sqrt(max_v2);
   }
 
   Log log_;
@@ -183,7 +190,6 @@ class LiquidBridges final : public Plugin {
   ObservableId obs_bridges_, obs_particles_, obs_in_bridges_, obs_walls_, obs_injected_, obs_lost_, obs_film_, obs_formed_,
       obs_ruptured_;
   double range_ = 0.0;
-  double max_speed_ = 0.0;
   std::size_t bridges_ = 0, formed_ = 0, ruptured_ = 0;
   double bridge_volume_ = 0.0;
   double lost_ = 0.0;
