@@ -3,7 +3,7 @@
 """granula against LIGGGHTS 3.8.0 on the peer scenes of shared/bench, side by side.
 
 Usage: bench/run_bench.py [--scenes rot,box8139,box32556,box130224] [--threads 1,2]
-                          [--repeats 3] [--variants peer,default] [--quick]
+                          [--repeats 3] [--variants peer,default] [--tag bench]
 
 For each scene and thread count it alternates granula and LIGGGHTS runs (several
 repetitions, medians), checks that both did the same physics (particle count,
@@ -161,6 +161,7 @@ def main():
     ap.add_argument("--scenes", default="rot,box8139,box32556,box130224")
     ap.add_argument("--threads", default="1,2")
     ap.add_argument("--repeats", type=int, default=3)
+    ap.add_argument("--tag", default="bench", help="results go to bench/results/<tag>.csv and <tag>.md")
     ap.add_argument("--variants", default="peer,default",
                     help="granula variants: peer, default, analytic_disc, liquid_idle (peer + liquid plugins, no liquid), "
                          "wet (peer + liquid plugins, a water film on every particle)")
@@ -199,7 +200,7 @@ def main():
                              "neighbor_rebuilds": ss[-1].get("rebuilds", ""), "wall_rebuilds": ss[-1].get("wall_rebuilds", ""),
                              "same_physics": same})
     stamp = time.strftime("%Y-%m-%d")
-    csv_path = os.path.join(RESULTS, "bench.csv")
+    csv_path = os.path.join(RESULTS, f"{args.tag}.csv")
     with open(csv_path, "w", newline="") as f:
         w = csv.DictWriter(f, fieldnames=list(rows[0].keys()))
         w.writeheader()
@@ -211,9 +212,9 @@ def main():
         md.append(f"| {r['scene']} | {r['threads']} | {r['code']} | {r['median_Mps']} | {r['best_Mps']} | {r['ratio_vs_liggghts']} | "
                   f"{r['peak_rss_MiB']} | {r['n_end']} | {r['ke_end_J']:.6g} | {r['contacts_per_particle']} | "
                   f"{r['neighbor_rebuilds']} / {r['wall_rebuilds']} | {r['same_physics']} |")
-    open(os.path.join(RESULTS, "bench.md"), "w").write("\n".join(md) + "\n")
+    open(os.path.join(RESULTS, f"{args.tag}.md"), "w").write("\n".join(md) + "\n")
     print("\n".join(md))
-    print(f"\nwritten: {csv_path} and bench.md")
+    print(f"\nwritten: {csv_path} and {args.tag}.md")
 
 
 if __name__ == "__main__":
