@@ -3,8 +3,7 @@
 // Velocity Verlet for translation and rotation of spheres (the integrator is a
 // kernel part; another scheme replaces this one function pair):
 //   v += dt/2 F/m,  w += dt/2 T/I,  then (first half only) x += dt v.
-// Forces use the half-step velocities, as LIGGGHTS' nve/sphere does. The
-// drifting half kick leaves force and torque zeroed (see half_kick).
+// Forces use the half-step velocities, as LIGGGHTS' nve/sphere does.
 #include <cstddef>
 
 #include "core/particle_store.hpp"
@@ -27,18 +26,11 @@ inline void half_kick(ParticleStore& store, double dt, bool drift, int threads) 
   // A kick is a few loads and stores per particle: worth a thread only in bulk.
   const int team = team_size(threads, n, 4 * kMinItemsPerThread);
   if (drift) {
-    // The forces are spent once the first half kick used them: zeroed here,
-    // in the same pass, for the next force evaluation (one pass fewer over
-    // two arrays per step).
-    Vec3* fz = store.force.data();
-    Vec3* tz = store.torque.data();
 #pragma omp parallel for schedule(static) num_threads(team) if (team > 1)
     for (std::size_t i = 0; i < n; ++i) {
       v[i] += (h * inv_m[i]) * f[i];
       w[i] += (h * inv_i[i]) * t[i];
       x[i] += dt * v[i];
-      fz[i] = Vec3{};
-      tz[i] = Vec3{};
     }
   } else {
 #pragma omp parallel for schedule(static) num_threads(team) if (team > 1)

@@ -205,13 +205,8 @@ void Simulation::compute_forces(double range) {
   const std::size_t n = store_.size();
   Vec3* f = store_.force.data();
   Vec3* t = store_.torque.data();
-  // The drifting half kick zeroed them already; the first evaluation, and one
-  // after particles were inserted, starts from what the store holds.
-  if (!forces_zeroed_) {
-    std::memset(static_cast<void*>(f), 0, n * sizeof(Vec3));
-    std::memset(static_cast<void*>(t), 0, n * sizeof(Vec3));
-  }
-  forces_zeroed_ = false;
+  std::memset(static_cast<void*>(f), 0, n * sizeof(Vec3));
+  std::memset(static_cast<void*>(t), 0, n * sizeof(Vec3));
   const bool sample = settings_.sample_every > 0 && step_ % settings_.sample_every == 0;
   StepContext ctx = step_context(sample);
 
@@ -271,7 +266,6 @@ void Simulation::defer_edits(Editor&& editor) {
 void Simulation::kick(bool drift) {
   const auto t0 = Clock::now();
   half_kick(store_, settings_.dt, drift, settings_.threads);
-  forces_zeroed_ = drift;
   stage_times_.integration += seconds_since(t0);
 }
 

@@ -161,7 +161,6 @@ class Simulation {
   std::uint64_t particle_steps_ = 0;
   std::uint64_t rebuilds_since_sort_ = 0;
   bool needs_rebuild_ = true;
-  bool forces_zeroed_ = false;
   bool mass_changes_ = false;  // a plugin declared that it changes mass, inertia or radius  // the drifting half kick cleared force and torque
   std::vector<Vec3> snapshot_;
 };

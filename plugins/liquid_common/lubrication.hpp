@@ -115,6 +115,11 @@ struct ExponentialDamper {
     if (!(dt > 0.0) || !(reduced_mass > 0.0) || !(damping > 0.0)) return damping;
     const double x = damping * dt / reduced_mass;
     if (!(x > 0.0)) return damping;  // m* = +inf or underflow: the dt -> 0 limit
+    // Small x, the case of nearly every bridge not at its minimum gap: the
+    // series m* (1 - e^-x) / dt = c (1 - x/2 + x^2/6 - x^3/24 + ...), whose
+    // first omitted term is below x^4/120 < 1e-18 relative for x < 1e-4,
+    // costs no library call.
+    if (x < 1e-4) return damping * (1.0 - x * (0.5 - x * (1.0 / 6.0 - x / 24.0)));
     // x = +inf (c = inf) gives m*/dt: the whole relative momentum in one step.
     return -reduced_mass * std::expm1(-x) / dt;
   }
