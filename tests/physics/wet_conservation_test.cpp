@@ -11,63 +11,27 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <fstream>
 #include <string>
 
 #include "support/scene.hpp"
+#include "support/wet_pour.hpp"
 
 namespace {
 
 using nlohmann::json;
 
-double observable(granula::kernel::Simulation& sim, const std::string& name) {
-  const auto& t = sim.observe();
-  for (std::size_t k = 0; k < t.names.size(); ++k)
-    if (t.names[k] == name) return t.values[k];
-  ADD_FAILURE() << "no observable " << name;
-  return 0.0;
-}
+using granula::test::observable;
 
 double balance(granula::kernel::Simulation& sim) {
   return observable(sim, "liquid_on_particles") + observable(sim, "liquid_in_bridges") +
          observable(sim, "liquid_on_walls") + observable(sim, "liquid_dried") + observable(sim, "liquid_lost");
 }
 
-void write_floor(const std::filesystem::path& file) {
-  // A 6 cm square of 8 x 8 x 2 triangles at z = 0: wall cells with a film.
-  std::ofstream stl(file);
-  stl << "solid floor\n";
-  const int m = 8;
-  const double h = 0.06 / m, o = -0.03;
-  auto tri = [&](double ax, double ay, double bx, double by, double cx, double cy) {
-    stl << "facet normal 0 0 1\nouter loop\nvertex " << ax << ' ' << ay << " 0\nvertex " << bx << ' ' << by
-        << " 0\nvertex " << cx << ' ' << cy << " 0\nendloop\nendfacet\n";
-  };
-  for (int a = 0; a < m; ++a)
-    for (int b = 0; b < m; ++b) {
-      const double x0 = o + a * h, y0 = o + b * h;
-      tri(x0, y0, x0 + h, y0, x0 + h, y0 + h);
-      tri(x0, y0, x0 + h, y0 + h, x0, y0 + h);
-    }
-  stl << "endsolid floor\n";
-}
-
 // 300 pellets with the paper's water film poured onto a wet floor, with the
 // paper's binder-like drying sped up 1e4 times so that films visibly dry and
 // coat within the 14 ms simulated.
-json wet_pour(double loading) {
-  json doc = granula::test::pellet_scene(2e-6, 7000);
-  doc["domain"] = {{"min", {-0.04, -0.04, -0.01}}, {"max", {0.04, 0.04, 0.1}}};
-  doc["walls"] = json::array(
-      {{{"name", "floor"}, {"type", "mesh"}, {"file", "floor.stl"}, {"material", "pellet"}},
-       {{"name", "side"}, {"type", "cylinder"}, {"base", {0, 0, -0.01}}, {"axis", {0, 0, 1}}, {"radius", 0.03},
-        {"length", 0.11}, {"side", "inside"}, {"material", "pellet"}}});
-  doc["particles"] = json::array({{{"type", "fill"},
-                                   {"species", "p"},
-                                   {"count", 300},
-                                   {"region", {{"type", "cylinder"}, {"base", {0, 0, 0.003}}, {"axis", {0, 0, 1}},
-                                               {"radius", 0.026}, {"length", 0.02}}},
-                                   {"velocity", {0, 0, -1.0}}}});
+json wet_pour(const std::filesystem::path& dir, double loading) {
+  json doc = granula::test::wet_pour_scene(dir);
   doc["pipeline"] = json::array(
       {{{"plugin", "body.gravity"}, {"params", {{"g", {0, 0, -9.81}}}}},
        {{"plugin", "contact.hertz_mindlin"},
@@ -89,12 +53,11 @@ class WetBalance : public ::testing::TestWithParam<double> {};
 TEST_P(WetBalance, LiquidIsConservedWithBridgesForcesAndDrying) {
   const double loading = GetParam();
   const auto dir = granula::test::scratch_dir("pour");
-  write_floor(dir / "floor.stl");
-  auto sim = granula::test::build(wet_pour(loading), dir);
+  auto sim = granula::test::build(wet_pour(dir, loading), dir);
   const double initial = balance(*sim);
   ASSERT_GT(initial, 0.0);
   double most = 0.0;
-  for (int s = 0; s < 7000; ++s) {
+  for (int s = 0; s < granula::test::kWetPourSteps; ++s) {
     sim->step();
     if (s % 100 != 99) continue;
     most = std::max(most, observable(*sim, "n_bridges"));

@@ -74,4 +74,13 @@ inline std::unique_ptr<kernel::Simulation> build(const nlohmann::json& doc, cons
   return kernel::build_scene(config, registry(), options);
 }
 
+// The current value of a time-series column (core or plugin observable).
+inline double observable(kernel::Simulation& sim, const std::string& name) {
+  const auto& t = sim.observe();
+  for (std::size_t k = 0; k < t.names.size(); ++k)
+    if (t.names[k] == name) return t.values[k];
+  ADD_FAILURE() << "no observable " << name;
+  return 0.0;
+}
+
 }  // namespace granula::test

@@ -18,6 +18,7 @@
 #include "contact_common/testing/fake_host.hpp"
 #include "contact_common/testing/schema_checks.hpp"
 #include "support/scene.hpp"
+#include "support/wet_pour.hpp"
 
 namespace {
 
@@ -34,13 +35,7 @@ json bridges(double initial_liquid, double wall_film = 0.0) {
                       {"initial_wall_film_thickness", wall_film}}}};
 }
 
-double observable(granula::kernel::Simulation& sim, const std::string& name) {
-  const auto& t = sim.observe();
-  for (std::size_t k = 0; k < t.names.size(); ++k)
-    if (t.names[k] == name) return t.values[k];
-  ADD_FAILURE() << "no observable " << name;
-  return 0.0;
-}
+using granula::test::observable;
 
 double liquid_of(granula::kernel::Simulation& sim, std::size_t i) {
   auto& s = sim.store();
@@ -150,46 +145,14 @@ TEST(LiquidBridges, SeveralBridgesShareAParticlesLiquidWithoutCountingItTwice) {
 
 namespace {
 
-constexpr int kBoxSteps = 7000;  // 14 ms: the bed lands and bounces
-
-// A closed box of wet particles poured onto a wet mesh floor: hundreds of
-// bridges form and break (bouncing, sliding). The liquid total must stay the
-// initial one. 1e-12 relative: each transfer is exact except a rupture's
-// additions, which round by at most 2^-53 of the receiver
+// The shared wet pour (tests/support/wet_pour.hpp) with contact, gravity and
+// liquid.bridges: hundreds of bridges form and break. The liquid total must
+// stay the initial one. 1e-12 relative: each transfer is exact except a
+// rupture's additions, which round by at most 2^-53 of the receiver
 // (liquid_common/volume_rules.hpp); thousands of events stay far below 1e-12,
 // while one lost or doubled bridge (~1e-3 of the total here) would not.
 json closed_wet_box(const std::filesystem::path& dir, double wall_film) {
-  {
-    // Floor: a 6 cm square of 8 x 8 x 2 triangles at z = 0 (wall cells with a film).
-    std::ofstream stl(dir / "floor.stl");
-    stl << "solid floor\n";
-    const int m = 8;
-    const double h = 0.06 / m, o = -0.03;
-    for (int a = 0; a < m; ++a)
-      for (int b = 0; b < m; ++b) {
-        const double x0 = o + a * h, y0 = o + b * h, x1 = x0 + h, y1 = y0 + h;
-        auto tri = [&](double ax, double ay, double bx, double by, double cx, double cy) {
-          stl << "facet normal 0 0 1\nouter loop\nvertex " << ax << ' ' << ay << " 0\nvertex " << bx << ' ' << by
-              << " 0\nvertex " << cx << ' ' << cy << " 0\nendloop\nendfacet\n";
-        };
-        tri(x0, y0, x1, y0, x1, y1);
-        tri(x0, y0, x1, y1, x0, y1);
-      }
-    stl << "endsolid floor\n";
-  }
-  json doc = granula::test::pellet_scene(2e-6, kBoxSteps);
-  doc["domain"] = {{"min", {-0.04, -0.04, -0.01}}, {"max", {0.04, 0.04, 0.1}}};
-  doc["walls"] = json::array(
-      {{{"name", "floor"}, {"type", "mesh"}, {"file", "floor.stl"}, {"material", "pellet"}},
-       {{"name", "side"}, {"type", "cylinder"}, {"base", {0, 0, -0.01}}, {"axis", {0, 0, 1}}, {"radius", 0.03},
-        {"length", 0.11}, {"side", "inside"}, {"material", "pellet"}},
-       {{"name", "lid"}, {"type", "plane"}, {"point", {0, 0, 0.09}}, {"normal", {0, 0, -1}}, {"material", "pellet"}}});
-  doc["particles"] = json::array({{{"type", "fill"},
-                                   {"species", "p"},
-                                   {"count", 300},
-                                   {"region", {{"type", "cylinder"}, {"base", {0, 0, 0.003}}, {"axis", {0, 0, 1}},
-                                               {"radius", 0.026}, {"length", 0.02}}},
-                                   {"velocity", {0, 0, -1.0}}}});
+  json doc = granula::test::wet_pour_scene(dir);
   doc["pipeline"] = json::array({{{"plugin", "body.gravity"}, {"params", {{"g", {0, 0, -9.81}}}}},
                                  {{"plugin", "contact.hertz_mindlin"},
                                   {"params", {{"restitution", 0.73}, {"friction", 0.456}, {"rolling_model", "none"}}}},
@@ -211,7 +174,7 @@ TEST(LiquidBridges, ClosedWetSceneConservesLiquid) {
   const double initial = total_liquid(*sim);
   ASSERT_GT(observable(*sim, "liquid_on_walls"), 0.0);
   double most = 0.0;
-  for (int s = 0; s < kBoxSteps; ++s) {
+  for (int s = 0; s < granula::test::kWetPourSteps; ++s) {
     sim->step();
     if (s % 100 != 99) continue;
     const double n = observable(*sim, "n_bridges");

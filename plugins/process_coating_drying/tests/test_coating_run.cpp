@@ -60,13 +60,7 @@ double& field(granula::kernel::Simulation& sim, const char* name, std::size_t i)
   return s.scalar(s.find_scalar(name))[i];
 }
 
-double observable(granula::kernel::Simulation& sim, const std::string& name) {
-  const auto& t = sim.observe();
-  for (std::size_t k = 0; k < t.names.size(); ++k)
-    if (t.names[k] == name) return t.values[k];
-  ADD_FAILURE() << "no observable " << name;
-  return 0.0;
-}
+using granula::test::observable;
 
 // As granula::test::build, with the kernel's test plugins (test.source_sink) found too.
 std::unique_ptr<granula::kernel::Simulation> build_with_test_source(const json& doc, const std::filesystem::path& dir) {
