@@ -191,7 +191,9 @@ def main():
             peer_end = samples["liggghts"][-1]
             for code, ss in samples.items():
                 med = statistics.median(s["rate"] for s in ss)
-                same = same_physics(peer_end, ss[-1]) if code in ("peer", "default", "analytic_disc") else "n/a"
+                # Only the peer-physics variants must match LIGGGHTS; `default` is
+                # granula's own damping and spring rule, the liquid ones are wet.
+                same = same_physics(peer_end, ss[-1]) if code in ("peer", "analytic_disc") else "n/a"
                 rows.append({"scene": scene, "threads": threads, "code": code,
                              "median_Mps": round(med, 3), "best_Mps": round(max(s["rate"] for s in ss), 3),
                              "ratio_vs_liggghts": round(med / ref, 3),
