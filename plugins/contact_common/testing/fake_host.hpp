@@ -5,6 +5,7 @@
 // answers setup queries from a small table, and owns the history arrays.
 #include <cstdint>
 #include <map>
+#include <memory>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -28,18 +29,30 @@ struct FakeSpecies {
   double radius = 0.0;
 };
 
+// Records what a plugin declares. Pair and wall histories share one numbering
+// here (the kernel keeps them in separate stores), so FakeHistory can serve both.
 class FakeDeclarations final : public Declarations {
  public:
+  struct Scalar {
+    std::string name;
+    FieldUse use;
+    std::string unit;
+  };
   struct History {
     std::string name;
     int width;
     bool antisymmetric;
     bool wall;
   };
+  std::vector<Scalar> scalars;
   std::vector<History> histories;
   std::vector<std::string> material_properties;
+  std::vector<std::string> observables;
 
-  ParticleScalarId particle_scalar(const char*, FieldUse, double, const char*) override { return {}; }
+  ParticleScalarId particle_scalar(const char* name, FieldUse use, double, const char* unit) override {
+    scalars.push_back({name, use, unit});
+    return {static_cast<std::int32_t>(scalars.size() - 1)};
+  }
   ParticleVec3Id particle_vec3(const char*, FieldUse, const char*) override { return {}; }
   WallScalarId wall_scalar(const char*, FieldUse, double, const char*) override { return {}; }
   PairHistoryId pair_history(const char* name, int width, bool antisymmetric) override {
@@ -51,7 +64,17 @@ class FakeDeclarations final : public Declarations {
     return {static_cast<std::int32_t>(histories.size() - 1), width};
   }
   void material_property(const char* name, const char*) override { material_properties.push_back(name); }
-  ObservableId observable(const char*, const char*) override { return {}; }
+  ObservableId observable(const char* name, const char*) override {
+    observables.push_back(name);
+    return {static_cast<std::int32_t>(observables.size() - 1)};
+  }
+};
+
+// Collects observables by id.
+class FakeSink final : public ObservableSink {
+ public:
+  std::map<std::int32_t, double> values;
+  void set(ObservableId id, double value) override { values[id.index] = value; }
 };
 
 class FakeSetup final : public SetupContext {
@@ -110,6 +133,13 @@ class FakeHistory {
   std::vector<std::vector<double>> data_;
   std::vector<double*> pointers_;
 };
+
+// Owns an instance the library created; the library destroys it.
+struct PluginDeleter {
+  const Descriptor* d;
+  void operator()(Plugin* p) const { d->destroy(p); }
+};
+using PluginPtr = std::unique_ptr<Plugin, PluginDeleter>;
 
 // A loaded plugin library and its descriptor.
 struct LoadedPlugin {

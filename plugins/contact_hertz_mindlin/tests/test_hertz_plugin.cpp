@@ -36,11 +36,8 @@ nlohmann::json read_json(const std::string& path) {
   return nlohmann::json::parse(in);
 }
 
-struct PluginDeleter {
-  const granula::Descriptor* d;
-  void operator()(granula::Plugin* p) const { d->destroy(p); }
-};
-using PluginPtr = std::unique_ptr<granula::Plugin, PluginDeleter>;
+using gt::PluginDeleter;
+using gt::PluginPtr;
 
 // Two materials: ceramic particles, a steel wall and steel particle.
 gt::FakeSetup two_materials() {

@@ -28,11 +28,8 @@ namespace {
 const std::string kLibrary = std::string(GRANULA_TEST_PLUGIN_DIR) + "/contact_linear_spring_dashpot.so";
 const std::string kFolder = std::string(GRANULA_SOURCE_DIR) + "/plugins/contact_linear_spring_dashpot";
 
-struct PluginDeleter {
-  const granula::Descriptor* d;
-  void operator()(granula::Plugin* p) const { d->destroy(p); }
-};
-using PluginPtr = std::unique_ptr<granula::Plugin, PluginDeleter>;
+using gt::PluginDeleter;
+using gt::PluginPtr;
 
 // No elastic properties: this law must not need them.
 gt::FakeSetup one_material() {

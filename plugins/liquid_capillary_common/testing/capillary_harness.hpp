@@ -50,11 +50,7 @@ class RecordingDeclarations final : public Declarations {
   }
 };
 
-class RecordingSink final : public ObservableSink {
- public:
-  std::map<std::int32_t, double> values;
-  void set(ObservableId id, double value) override { values[id.index] = value; }
-};
+using RecordingSink = contact::testing::FakeSink;
 
 // History arrays for `slots` slots of each declared field.
 class HistoryTable {
@@ -187,10 +183,7 @@ inline Vec3 unit_vector(std::size_t k) {
   return {s * std::cos(a), s * std::sin(a), z};
 }
 
-struct PluginDeleter {
-  const Descriptor* d;
-  void operator()(Plugin* p) const { d->destroy(p); }
-};
-using PluginPtr = std::unique_ptr<Plugin, PluginDeleter>;
+using contact::testing::PluginDeleter;
+using contact::testing::PluginPtr;
 
 }  // namespace granula::liquid::testing

@@ -32,7 +32,7 @@ struct Trajectory {
   bool blown_up = false;         // non-finite, or a speed above the initial one
 };
 
-Trajectory run(granula::Plugin& plugin, const gvt::RecordingDeclarations& d, double dt) {
+Trajectory run(granula::Plugin& plugin, const gt::FakeDeclarations& d, double dt) {
   const double gap = 0.5 * kFraction * kR;  // below h_min: constant coefficients
   const double c = kR + 0.5 * gap;
   const Vec3 n{0, 0, -1};  // the wall is below
@@ -48,7 +48,7 @@ Trajectory run(granula::Plugin& plugin, const gvt::RecordingDeclarations& d, dou
   granula::StepContext ctx;
   ctx.dt = dt;
   ctx.particles = p;
-  gvt::Histories histories(d, 1);
+  gt::FakeHistory histories(d, 1);
   histories.field(1)[granula::liquid::BridgeLayout::kVolume] = 1e-9;  // the wall bridge (slot 0)
   const std::int32_t particle = 0, element = 0, slot = 0;
   const Vec3 wall_w;
@@ -107,9 +107,9 @@ TEST(ViscousStabilityMap, ExplicitFailsExactlyBeyondTwoMassOverDampingTheOthersN
         const std::string where = scheme + ", eta " + std::to_string(eta) + ", dt/limit " + std::to_string(ratio);
         const std::string params = R"({"viscosity": )" + std::to_string(eta) + R"(, "min_gap_fraction": 0.01, "scheme": ")" +
                                    scheme + R"("})";
-        gvt::PluginPtr plugin(gt::create_instance(*loaded.descriptor, nlohmann::json::parse(params)),
-                              gvt::PluginDeleter{loaded.descriptor});
-        gvt::RecordingDeclarations d;
+        gt::PluginPtr plugin(gt::create_instance(*loaded.descriptor, nlohmann::json::parse(params)),
+                              gt::PluginDeleter{loaded.descriptor});
+        gt::FakeDeclarations d;
         plugin->declare(d);
         const Trajectory r = run(*plugin, d, dt);
         ++cells;

@@ -62,10 +62,10 @@ class ViscousPlugin : public ::testing::Test {
     loaded_ = gt::load_plugin(gvt::library_path());
     schema_ = nlohmann::json::parse(loaded_.descriptor->schema_json);
   }
-  gvt::PluginPtr create(const nlohmann::json& params) {
+  gt::PluginPtr create(const nlohmann::json& params) {
     const auto full = gt::with_defaults(schema_, params);
     EXPECT_TRUE(gt::validate(schema_, full).empty()) << full.dump();
-    return gvt::PluginPtr(gt::create_instance(*loaded_.descriptor, full), gvt::PluginDeleter{loaded_.descriptor});
+    return gt::PluginPtr(gt::create_instance(*loaded_.descriptor, full), gt::PluginDeleter{loaded_.descriptor});
   }
   gt::LoadedPlugin loaded_;
   nlohmann::json schema_;
@@ -98,7 +98,7 @@ TEST_F(ViscousPlugin, DescriptorSchemaAndReadme) {
 
 TEST_F(ViscousPlugin, DeclaresTheLiquidContract) {
   auto p = create({{"viscosity", 1e-3}});
-  gvt::RecordingDeclarations d;
+  gt::FakeDeclarations d;
   p->declare(d);
   // Requires the liquid field (a scene without liquid.bridges is refused)...
   ASSERT_EQ(d.scalars.size(), 1u);
@@ -123,7 +123,7 @@ TEST_F(ViscousPlugin, DeclaresTheLiquidContract) {
 TEST_F(ViscousPlugin, PairAndWallBatchesActOnlyWhileABridgeExists) {
   const double eta = 0.62043, dt = 2e-5;
   auto p = create({{"viscosity", eta}, {"scheme", "exponential"}, {"min_gap_fraction", 0.02}});
-  gvt::RecordingDeclarations d;
+  gt::FakeDeclarations d;
   p->declare(d);
   Particles parts;
 
@@ -135,7 +135,7 @@ TEST_F(ViscousPlugin, PairAndWallBatchesActOnlyWhileABridgeExists) {
   const std::vector<Vec3> v_rel{{0.3, 0.05, 0}, {0, 0.4, 0}, {0.1, -0.2, -0.2}};
   const Vec3 preset{1e-3, -2e-3, 3e-3};  // another plugin's contribution, kept (+=)
   std::vector<Vec3> force(3, preset), torque_i(3, preset), torque_j(3, preset);
-  gvt::Histories histories(d, 3);
+  gt::FakeHistory histories(d, 3);
   histories.field(0)[2 * granula::liquid::BridgeLayout::kWidth] = 1e-9;  // volume of slot 2, pair 0-1
   histories.field(0)[1 * granula::liquid::BridgeLayout::kWidth] = 4e-9;  // volume of slot 1, pair 1-2
   granula::PairBatch b;
@@ -221,7 +221,7 @@ TEST_F(ViscousPlugin, PairAndWallBatchesActOnlyWhileABridgeExists) {
   magnitude_sum += granula::norm(f.force);
 
   // The observable: mean |F| over the 3 bridged contacts of this step.
-  gvt::RecordingSink sink;
+  gt::FakeSink sink;
   p->observe(ctx, sink);
   EXPECT_NEAR(sink.values.at(0), magnitude_sum / 3.0, 1e-12 * magnitude_sum);
   // At a later step with no batch evaluated, nothing stale is reported.
@@ -247,7 +247,7 @@ TEST_F(ViscousPlugin, ReportsTheExplicitLimitOfTheLightestCase) {
                                     limit(r2, mass(r2))});
   for (const std::string scheme : {"explicit", "exponential", "implicit"}) {
     auto p = create({{"viscosity", eta}, {"scheme", scheme}, {"min_gap_fraction", f}});
-    gvt::RecordingDeclarations d;
+    gt::FakeDeclarations d;
     p->declare(d);
     p->setup(setup);
     gt::FakeTimeStepReport report;
