@@ -61,6 +61,7 @@ void Simulation::declare_plugins() {
   for (auto& slot : plugins_) {
     Declarer d(*this, slot.name());
     call_plugin(slot, "declare", [&](Plugin& p) { p.declare(d); });
+    if (d.changes_mass()) mass_change_roles_ |= slot.instance->roles();
   }
 }
 
@@ -242,7 +243,7 @@ void Simulation::compute_forces(double range) {
     for (auto& slot : plugins_)
       if (slot.has(kRoleProcess)) call_plugin(slot, "after_forces", [&](Plugin& p) { p.after_forces(ctx, pb, wb, editor); });
     defer_edits(std::move(editor));
-    if (mass_changes_) store_.refresh_inverse_mass(settings_.threads);
+    if (mass_change_roles_ & kRoleProcess) store_.refresh_inverse_mass(settings_.threads);
     stage_times_.processes += seconds_since(t0);
   }
 }
@@ -284,7 +285,7 @@ void Simulation::step() {
     apply_edits(editor);
     // Appended particles got their inverses on insertion; in-place changes of
     // mass need a refresh (declared by the plugin that makes them).
-    if (mass_changes_) store_.refresh_inverse_mass(settings_.threads);
+    if (mass_change_roles_ & kRoleSource) store_.refresh_inverse_mass(settings_.threads);
   }
   stage_times_.sources += seconds_since(t0);
   // 2. first half kick and drift; walls follow their motion exactly.
@@ -306,7 +307,7 @@ void Simulation::step() {
     for (auto& slot : plugins_)
       if (slot.has(kRoleProcess)) call_plugin(slot, "after_integration", [&](Plugin& p) { p.after_integration(ctx, editor); });
     defer_edits(std::move(editor));
-    if (mass_changes_) store_.refresh_inverse_mass(settings_.threads);
+    if (mass_change_roles_ & kRoleProcess) store_.refresh_inverse_mass(settings_.threads);
     stage_times_.processes += seconds_since(t0);
   }
   particle_steps_ += store_.size();

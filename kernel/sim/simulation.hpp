@@ -161,7 +161,9 @@ class Simulation {
   std::uint64_t particle_steps_ = 0;
   std::uint64_t rebuilds_since_sort_ = 0;
   bool needs_rebuild_ = true;
-  bool mass_changes_ = false;  // a plugin declared that it changes mass, inertia or radius  // the drifting half kick cleared force and torque
+  // Roles of the plugins that declared they change mass, inertia or radius: the
+  // inverse masses are refreshed after those stages only.
+  std::uint32_t mass_change_roles_ = 0;
   std::vector<Vec3> snapshot_;
 };
 

@@ -48,12 +48,14 @@ class Simulation::Declarer final : public Declarations {
   ObservableId observable(const char* name, const char* unit) override {
     return sim_.observables_.add(name, unit ? unit : "");
   }
-  void changes_particle_mass() override { sim_.mass_changes_ = true; }
+  void changes_particle_mass() override { changes_mass_ = true; }
+  bool changes_mass() const { return changes_mass_; }
 
  private:
   void provided(const std::string& key) { sim_.provided_fields_.push_back(key); }
   Simulation& sim_;
   std::string plugin_;
+  bool changes_mass_ = false;
 };
 
 class Simulation::Setup final : public SetupContext {
