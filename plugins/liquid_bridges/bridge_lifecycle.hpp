@@ -42,7 +42,6 @@ struct LifecycleResult {
   std::size_t formed = 0, ruptured = 0;
   std::size_t bridges_seen = 0;     // existing before the pass (to detect bridges the kernel dropped)
   double volume_seen = 0.0;
-  double rounding_residue = 0.0;    // exact residue of rupture additions (volume_rules.hpp)
 };
 
 // An upper bound of Eq. 13 without the cube root: a shell of thickness h holds
@@ -145,9 +144,10 @@ class BridgeLifecycle {
 
   static void rupture(double* bridge, double& li, double& lj, int& ni, int& nj, LifecycleResult& res) {
     double& vb = bridge[BridgeLayout::kVolume];
-    const RuptureResidue r = apply_rupture(rupture_bridge(vb), vb, li, lj);
+    // The additions' rounding residues (at most 2^-53 of each receiver,
+    // volume_rules.hpp) are not kept: the balance holds far inside 1e-12 without them.
+    apply_rupture(rupture_bridge(vb), vb, li, lj);
     bridge[BridgeLayout::kRuptureDistance] = 0.0;
-    res.rounding_residue += r.at_i + r.at_j;
     --ni;
     --nj;
     ++res.ruptured;
