@@ -43,6 +43,7 @@ class HistoryStore {
   std::uint8_t* active() { return active_.data(); }
 
   HistoryArrays arrays() { return HistoryArrays{pointers_.data()}; }
+  const double* field_data(PairHistoryId field) const { return data_[static_cast<std::size_t>(field.index)].data(); }
 
  private:
   void refresh_pointers();

@@ -70,10 +70,12 @@ void NeighborList::bin(const Vec3* x, std::size_t n, double cell) {
 }
 
 void NeighborList::build(const Vec3* x, const double* r, std::size_t n, double range, int threads) {
-  // Keep the old list (in the current index space) to carry history over.
-  if (prev_identity_) {
+  // Keep the old list (in the current index space) to carry the slots over;
+  // after a remap, remap_particles() has already put it there.
+  if (prev_is_current_) {
     prev_offsets_.swap(offsets_);
     prev_neighbors_.swap(neighbors_);
+    prev_slot_of_.swap(slot_of_);
   }
   double rmax = 0.0;
   for (std::size_t i = 0; i < n; ++i) rmax = std::max(rmax, r[i]);
@@ -84,11 +86,14 @@ void NeighborList::build(const Vec3* x, const double* r, std::size_t n, double r
   threads = team_size(threads, n, kMinItemsPerThread / 2);
   thread_rows_.resize(static_cast<std::size_t>(threads));
   row_count_.assign(n, 0);
+  neighbors_.clear();
 #pragma omp parallel num_threads(threads)
   {
     const int t = omp_get_thread_num();
     const int nt = omp_get_num_threads();
-    auto& out = thread_rows_[static_cast<std::size_t>(t)];
+    // Thread 0's rows come first: it writes straight into the list (no copy,
+    // and no second buffer of the list's size on one thread).
+    auto& out = t == 0 ? neighbors_ : thread_rows_[static_cast<std::size_t>(t)];
     out.clear();
     const std::size_t i0 = n * static_cast<std::size_t>(t) / static_cast<std::size_t>(nt);
     const std::size_t i1 = n * static_cast<std::size_t>(t + 1) / static_cast<std::size_t>(nt);
@@ -122,9 +127,10 @@ void NeighborList::build(const Vec3* x, const double* r, std::size_t n, double r
   offsets_.resize(n + 1);
   offsets_[0] = 0;
   for (std::size_t i = 0; i < n; ++i) offsets_[i + 1] = offsets_[i] + row_count_[i];
+  std::size_t pos = neighbors_.size();
   neighbors_.resize(static_cast<std::size_t>(offsets_[n]));
-  std::size_t pos = 0;
-  for (const auto& rows : thread_rows_) {
+  for (std::size_t t = 1; t < thread_rows_.size(); ++t) {
+    const auto& rows = thread_rows_[t];
     std::copy(rows.begin(), rows.end(), neighbors_.begin() + static_cast<std::ptrdiff_t>(pos));
     pos += rows.size();
   }
@@ -136,10 +142,11 @@ void NeighborList::build(const Vec3* x, const double* r, std::size_t n, double r
 
 void NeighborList::carry_history(int threads) {
   const std::size_t n = rows();
-  new_to_old_.assign(neighbors_.size(), -1);
-  swapped_.assign(prev_identity_ ? 0 : neighbors_.size(), 0);
+  slot_of_.assign(neighbors_.size(), -1);
   const std::size_t prev_rows = prev_offsets_.empty() ? 0 : prev_offsets_.size() - 1;
   const std::size_t common = std::min(n, prev_rows);
+  // Merge each row with its old self; a carried slot is taken out of the old
+  // list so that what is left there afterwards is exactly the dropped pairs.
 #pragma omp parallel for schedule(static) num_threads(threads) if (threads > 1)
   for (std::size_t i = 0; i < common; ++i) {
     std::int32_t a = offsets_[i], ae = offsets_[i + 1];
@@ -151,53 +158,79 @@ void NeighborList::carry_history(int threads) {
       } else if (jb < ja) {
         ++b;
       } else {
-        new_to_old_[static_cast<std::size_t>(a)] = prev_identity_ ? b : prev_slot_[static_cast<std::size_t>(b)];
-        if (!prev_identity_) swapped_[static_cast<std::size_t>(a)] = prev_swapped_[static_cast<std::size_t>(b)];
+        slot_of_[static_cast<std::size_t>(a)] = prev_slot_of_[static_cast<std::size_t>(b)];
+        prev_slot_of_[static_cast<std::size_t>(b)] = -1;
         ++a;
         ++b;
       }
     }
   }
-  history_.remap(new_to_old_, swapped_);
-  prev_identity_ = true;
+  // Pairs that left the list give their slots back, in entry order (repeatable).
+  for (const std::int32_t s : prev_slot_of_)
+    if (s >= 0) history_.release(s);
+  prev_is_current_ = true;
+}
+
+std::int32_t NeighborList::ensure_slot(std::size_t k) {
+  std::int32_t& s = slot_of_[k];
+  if (s < 0) s = history_.acquire();
+  return s;
+}
+
+void NeighborList::release_slot(std::size_t k) {
+  std::int32_t& s = slot_of_[k];
+  if (s < 0) return;
+  history_.release(s);
+  s = -1;
 }
 
 void NeighborList::remap_particles(const std::vector<std::int32_t>& old_to_new) {
-  // Express the current list in the new index space, keeping only pairs whose
-  // history is live, then sort it into rows for the merge in the next build.
+  // The pairs with a slot, in the new index space, sorted into rows for the
+  // merge in the next build. A second remap before that build (particles
+  // removed, then the store re-sorted) starts from what the first one made.
+  const bool from_list = prev_is_current_;
+  const std::vector<std::int32_t>& off = from_list ? offsets_ : prev_offsets_;
+  const std::vector<std::int32_t>& nb = from_list ? neighbors_ : prev_neighbors_;
+  const std::vector<std::int32_t>& slot_of = from_list ? slot_of_ : prev_slot_of_;
   struct Entry { std::int32_t i, j, slot; std::uint8_t swapped; };
   std::vector<Entry> entries;
-  const std::uint8_t* active = history_.active();
-  const std::size_t n_old = rows();
+  entries.reserve(history_.live());
+  const std::size_t n_old = off.empty() ? 0 : off.size() - 1;
   std::int32_t new_n = 0;
   for (std::int32_t m : old_to_new) new_n = std::max(new_n, m + 1);
-  if (!history_.empty()) {
-    for (std::size_t i = 0; i < n_old; ++i) {
-      const std::int32_t ni = old_to_new[i];
-      if (ni < 0) continue;
-      for (std::int32_t k = offsets_[i]; k < offsets_[i + 1]; ++k) {
-        if (!active[k]) continue;
-        const std::int32_t nj = old_to_new[static_cast<std::size_t>(neighbors_[static_cast<std::size_t>(k)])];
-        if (nj < 0) continue;
-        if (ni < nj) entries.push_back({ni, nj, k, 0});
-        else entries.push_back({nj, ni, k, 1});
-      }
+  for (std::size_t i = 0; i < n_old && i < old_to_new.size(); ++i) {
+    const std::int32_t ni = old_to_new[i];
+    if (ni < 0) continue;
+    for (std::int32_t k = off[i]; k < off[i + 1]; ++k) {
+      const std::int32_t s = slot_of[static_cast<std::size_t>(k)];
+      if (s < 0) continue;
+      const auto oj = static_cast<std::size_t>(nb[static_cast<std::size_t>(k)]);
+      const std::int32_t nj = oj < old_to_new.size() ? old_to_new[oj] : -1;
+      if (nj < 0) continue;
+      if (ni < nj) entries.push_back({ni, nj, s, 0});
+      else entries.push_back({nj, ni, s, 1});
     }
   }
   std::sort(entries.begin(), entries.end(),
             [](const Entry& a, const Entry& b) { return std::tie(a.i, a.j) < std::tie(b.i, b.j); });
-  prev_offsets_.assign(static_cast<std::size_t>(new_n) + 1, 0);
-  prev_neighbors_.resize(entries.size());
-  prev_slot_.resize(entries.size());
-  prev_swapped_.resize(entries.size());
+  std::vector<std::int32_t> order(entries.size());
+  std::vector<std::uint8_t> swapped(entries.size());
+  std::vector<std::int32_t> new_offsets(static_cast<std::size_t>(new_n) + 1, 0);
+  std::vector<std::int32_t> new_neighbors(entries.size()), new_slots(entries.size());
   for (std::size_t k = 0; k < entries.size(); ++k) {
-    ++prev_offsets_[static_cast<std::size_t>(entries[k].i) + 1];
-    prev_neighbors_[k] = entries[k].j;
-    prev_slot_[k] = entries[k].slot;
-    prev_swapped_[k] = entries[k].swapped;
+    ++new_offsets[static_cast<std::size_t>(entries[k].i) + 1];
+    new_neighbors[k] = entries[k].j;
+    order[k] = entries[k].slot;
+    swapped[k] = entries[k].swapped;
+    new_slots[k] = static_cast<std::int32_t>(k);  // compact() numbers them in this order
   }
-  std::partial_sum(prev_offsets_.begin(), prev_offsets_.end(), prev_offsets_.begin());
-  prev_identity_ = false;
+  std::partial_sum(new_offsets.begin(), new_offsets.end(), new_offsets.begin());
+  // Slots of pairs that lost a partner are dropped by the renumbering.
+  history_.compact(order, swapped);
+  prev_offsets_.swap(new_offsets);
+  prev_neighbors_.swap(new_neighbors);
+  prev_slot_of_.swap(new_slots);
+  prev_is_current_ = false;
   built_range_ = -1.0;  // forces the rebuild
 }
 

@@ -2,13 +2,15 @@
 #pragma once
 // Verlet neighbour list over a linked-cell grid: a half list in CSR form
 // (row i holds the j > i whose centres are closer than r_i + r_j + range + skin,
-// sorted ascending). Each entry is a history slot; on a rebuild the history of
-// pairs present in both lists is carried over by merging the sorted rows, so the
-// step loop never searches for a pair's history.
+// sorted ascending). Each entry records its pair's history slot in the pool
+// (-1: none; PairContacts hands slots out as pairs enter the batch). On a
+// rebuild the slots of pairs present in both lists are carried over by merging
+// the sorted rows, so the step loop never searches for a pair's history, and no
+// history moves.
 #include <cstdint>
 #include <vector>
 
-#include "core/history_store.hpp"
+#include "core/history_pool.hpp"
 #include "granula/vec3.hpp"
 
 namespace granula::kernel {
@@ -27,8 +29,17 @@ class NeighborList {
   void build(const Vec3* x, const double* r, std::size_t n, double range, int threads);
 
   // The store was re-ordered or particles were deleted (old_to_new[i] = new
-  // index or -1). Must be followed by build(); history follows the particles.
+  // index or -1). Must be followed by build(); history follows the particles,
+  // and the pool is renumbered in the new pair order.
   void remap_particles(const std::vector<std::int32_t>& old_to_new);
+
+  // Entry k's history slot, or -1.
+  std::int32_t* slots() { return slot_of_.data(); }
+  const std::int32_t* slots() const { return slot_of_.data(); }
+  // Gives entry k a (zeroed) slot if it has none; returns it. Serial only.
+  std::int32_t ensure_slot(std::size_t k);
+  // Returns entry k's slot to the pool (zeroed). Serial only.
+  void release_slot(std::size_t k);
 
   // Particle order by grid cell (new_to_old), from the last build's binning:
   // re-sorting the store in this order puts neighbours close in memory.
@@ -38,7 +49,7 @@ class NeighborList {
   const std::vector<std::int32_t>& offsets() const { return offsets_; }
   const std::vector<std::int32_t>& neighbors() const { return neighbors_; }
   std::size_t size() const { return neighbors_.size(); }
-  HistoryStore& history() { return history_; }
+  HistoryPool& history() { return history_; }
   double built_range() const { return built_range_; }
   double skin() const { return skin_; }
   std::uint64_t rebuild_count() const { return rebuilds_; }
@@ -59,16 +70,16 @@ class NeighborList {
   double built_range_ = -1.0;
   std::uint64_t rebuilds_ = 0;
 
-  // The previous list in the current index space, for carrying history.
-  std::vector<std::int32_t> prev_offsets_, prev_neighbors_, prev_slot_;
-  std::vector<std::uint8_t> prev_swapped_;
-  bool prev_identity_ = true;  // prev_slot_[k] == k and nothing swapped
+  std::vector<std::int32_t> slot_of_;  // per entry
+
+  // The previous list and its slots in the current index space, for carrying
+  // history: the last build's arrays, or what remap_particles() made of them.
+  std::vector<std::int32_t> prev_offsets_, prev_neighbors_, prev_slot_of_;
+  bool prev_is_current_ = true;  // no remap since the last build
 
   std::vector<std::vector<std::int32_t>> thread_rows_;
   std::vector<std::int32_t> row_count_;
-  std::vector<std::int32_t> new_to_old_;
-  std::vector<std::uint8_t> swapped_;
-  HistoryStore history_;
+  HistoryPool history_;
 };
 
 }  // namespace granula::kernel

@@ -11,6 +11,36 @@
 
 namespace granula::kernel {
 
+namespace {
+// Starts or ends the pair's contact record; an ended contact is logged.
+void log_contact(double* rec, bool overlapping, double time, std::uint64_t id_i, std::uint64_t id_j,
+                 std::vector<EndedContact>& ended) {
+  EndedContact e;
+  if (track_contact(rec, overlapping, time, e)) {
+    e.i = id_i;
+    e.j = static_cast<std::int64_t>(id_j);
+    ended.push_back(e);
+  }
+}
+}  // namespace
+
+PairContacts::Holds PairContacts::holds_of(const HistoryArrays& arrays) const {
+  Holds h;
+  for (const PairHistoryId& f : hold_fields_) {
+    if (h.count == Holds::kMax) break;
+    h.first[h.count] = arrays.data[f.index];
+    h.width[h.count] = f.width;
+    ++h.count;
+  }
+  return h;
+}
+
+bool PairContacts::Holds::any(std::int32_t slot) const {
+  for (int h = 0; h < count; ++h)
+    if (first[h][static_cast<std::ptrdiff_t>(slot) * width[h]] != 0.0) return true;
+  return false;
+}
+
 void PairContacts::build(NeighborList& list, const ParticleView& p, double range, double time, int threads,
                          std::vector<EndedContact>& ended) {
   const std::size_t n = list.rows();
@@ -23,10 +53,10 @@ void PairContacts::build(NeighborList& list, const ParticleView& p, double range
   ids_ = p.id;
   const auto& off = list.offsets();
   const auto& nb = list.neighbors();
-  HistoryStore& hist = list.history();
-  std::uint8_t* active = hist.active();
-  HistoryArrays arrays = hist.arrays();
+  HistoryArrays arrays = list.history().arrays();
+  std::int32_t* slot_of = list.slots();
   const PairHistoryId record = record_;
+  const Holds holds = holds_of(arrays);
   const Vec3* x = p.position;
   const Vec3* v = p.velocity;
   const Vec3* w = p.angular_velocity;
@@ -35,29 +65,22 @@ void PairContacts::build(NeighborList& list, const ParticleView& p, double range
   const std::int32_t* nb_p = nb.data();
   const std::uint64_t* ids = p.id;
 
-  // firstprivate: every thread works on its own copies of the pointers, which
-  // the compiler can keep in registers (byte stores to `active` could alias
-  // shared variables and would force a reload per pair).
-#pragma omp parallel num_threads(threads) firstprivate(x, v, w, r, off_p, nb_p, ids, active, arrays, record, range, time)
+  // A pair is in the batch while its gap is below the range, or while a
+  // plugin holds it (a liquid bridge up to its rupture distance). Slots are
+  // handed out and taken back after the parallel part, in thread order: the
+  // pool is not thread-safe, and slot numbers stay repeatable.
+#pragma omp parallel num_threads(threads) firstprivate(x, v, w, r, off_p, nb_p, ids, slot_of, arrays, record, holds, range, time)
   {
     const int t = omp_get_thread_num();
     ThreadBuffer& b = threads_[static_cast<std::size_t>(t)];
     PairColumns& cols = b.pairs;
     cols.size = 0;
     b.ended.clear();
+    b.fresh.clear();
+    b.leaving.clear();
     const std::size_t i0 = n * static_cast<std::size_t>(t) / static_cast<std::size_t>(threads);
     const std::size_t i1 = n * static_cast<std::size_t>(t + 1) / static_cast<std::size_t>(threads);
     row_begin_[static_cast<std::size_t>(t)] = i0;
-    // Starts or ends the pair's contact record; an ended contact is logged.
-    auto log_contact = [&](std::size_t i, std::int32_t j, std::int32_t k, bool overlapping) {
-      if (!record.valid()) return;
-      EndedContact e;
-      if (track_contact(arrays.slot(record, k), overlapping, time, e)) {
-        e.i = ids[i];
-        e.j = static_cast<std::int64_t>(ids[j]);
-        b.ended.push_back(e);
-      }
-    };
     for (std::size_t i = i0; i < i1; ++i) {
       const Vec3 xi = x[i];
       const double ri = r[i];
@@ -74,30 +97,44 @@ void PairContacts::build(NeighborList& list, const ParticleView& p, double range
         const Vec3 d = x[j] - xi;
         const double reach = ri + r[j] + range;
         const double dist2 = norm2(d);
-        if (dist2 >= reach * reach) {
-          if (active[k]) {
-            log_contact(i, j, k, false);
-            hist.clear_slot(k);
-            active[k] = 0;
+        const std::int32_t s = slot_of[k];
+        if (dist2 >= reach * reach && (s < 0 || !holds.any(s))) {
+          if (s >= 0) {
+            if (record.valid()) log_contact(arrays.slot(record, s), false, time, ids[i], ids[j], b.ended);
+            b.leaving.push_back(k);
           }
           continue;
         }
-        active[k] = 1;
         const double dist = std::sqrt(dist2);
         const Vec3 nrm = dist > 0.0 ? d / dist : Vec3{0.0, 0.0, 1.0};
         const double gap = dist - ri - r[j];
         const double ci = ri + 0.5 * gap, cj = r[j] + 0.5 * gap;
         out_i[c] = static_cast<std::int32_t>(i);
         out_j[c] = j;
-        out_slot[c] = k;
+        out_slot[c] = s;
         out_n[c] = nrm;
         out_gap[c] = gap;
         out_v[c] = v[i] - v[j] + cross(w[i], ci * nrm) + cross(w[j], cj * nrm);
+        if (s < 0) b.fresh.push_back({static_cast<std::int32_t>(c), k});
+        else if (record.valid()) log_contact(arrays.slot(record, s), gap < 0.0, time, ids[i], ids[j], b.ended);
         ++c;
-        log_contact(i, j, k, gap < 0.0);
       }
       cols.size = c;
     }
+  }
+  // Leaving pairs first, so their slots are reused at once by the new ones.
+  for (const auto& b : threads_)
+    for (const std::int32_t k : b.leaving) list.release_slot(static_cast<std::size_t>(k));
+  for (auto& b : threads_)
+    for (const FreshPair& f : b.fresh) b.pairs.slot[static_cast<std::size_t>(f.column)] = list.ensure_slot(static_cast<std::size_t>(f.entry));
+  if (record_.valid()) {
+    arrays = list.history().arrays();  // acquiring may have grown the pool
+    for (auto& b : threads_)
+      for (const FreshPair& f : b.fresh) {
+        const auto c = static_cast<std::size_t>(f.column);
+        const std::int32_t i = b.pairs.i[c], j = b.pairs.j[c];
+        log_contact(arrays.slot(record_, b.pairs.slot[c]), b.pairs.gap[c] < 0.0, time, ids[i], ids[j], b.ended);
+      }
   }
   row_begin_[static_cast<std::size_t>(threads)] = n;
   std::size_t total = 0;

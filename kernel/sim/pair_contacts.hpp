@@ -19,8 +19,13 @@ class PairContacts {
   // record: the kernel's contact_record history field (invalid: no contact log).
   void set_contact_record(PairHistoryId record) { record_ = record; }
 
-  // Builds the batch from the list for pairs with gap < range. Slots of pairs
-  // that left the range are zeroed; ended contacts are appended to `ended`.
+  // Pairs whose first value of one of these fields is non-zero stay in the
+  // batch whatever their gap (Declarations::hold_pairs).
+  void set_hold_fields(std::vector<PairHistoryId> fields) { hold_fields_ = std::move(fields); }
+
+  // Builds the batch from the list: pairs with gap < range, and held pairs.
+  // Pairs entering it get a history slot, pairs leaving it give theirs back
+  // (zeroed); ended contacts are appended to `ended`.
   void build(NeighborList& list, const ParticleView& p, double range, double time, int threads,
              std::vector<EndedContact>& ended);
 
@@ -41,9 +46,13 @@ class PairContacts {
   const std::vector<Vec3>& forces() const { return f_; }
 
  private:
+  // A pair that entered the batch without a slot: its batch column and list entry.
+  struct FreshPair { std::int32_t column, entry; };
   struct ThreadBuffer {
     PairColumns pairs;
     std::vector<EndedContact> ended;
+    std::vector<FreshPair> fresh;
+    std::vector<std::int32_t> leaving;  // list entries whose slot goes back
     std::vector<std::int32_t> deferred_j;
     std::vector<Vec3> deferred_f, deferred_t;
   };
@@ -54,6 +63,16 @@ class PairContacts {
   PairColumns merged_;
   const PairColumns* cols_ = nullptr;
   std::vector<Vec3> f_, ti_, tj_;
+  // The hold fields' arrays, by value so the build loop keeps them in registers.
+  struct Holds {
+    static constexpr int kMax = 4;
+    int count = 0;
+    const double* first[kMax] = {};
+    int width[kMax] = {};
+    bool any(std::int32_t slot) const;
+  };
+  Holds holds_of(const HistoryArrays& arrays) const;
+  std::vector<PairHistoryId> hold_fields_;
   PairHistoryId record_;
   const std::uint64_t* ids_ = nullptr;
 };

@@ -47,6 +47,10 @@ nlohmann::json make_summary(Simulation& sim, double wall, double timed_wall, std
   const double n_now = std::max<double>(1.0, static_cast<double>(sim.store().size()));
   s["neighbor_entries_per_particle"] = static_cast<double>(sim.neighbors().size()) / n_now;
   s["wall_candidates_per_particle"] = static_cast<double>(sim.walls().candidate_stats().entries) / n_now;
+  // Batch sizes over the run: the pairs and wall contacts the force plugins saw.
+  const double p_steps = std::max<double>(1.0, static_cast<double>(sim.particle_steps()));
+  s["pair_batch_per_particle"] = static_cast<double>(sim.pair_batch_total()) / p_steps;
+  s["wall_batch_per_particle"] = static_cast<double>(sim.wall_batch_total()) / p_steps;
   const auto& st = sim.stage_times();
   s["stages_s"] = {{"sources", st.sources},       {"integration", st.integration},     {"neighbor", st.neighbor},
                    {"pair_geometry", st.pair_geometry}, {"wall_contacts", st.wall_contacts}, {"scatter", st.scatter},

@@ -97,7 +97,9 @@ void Simulation::initialize() {
   store_.refresh_inverse_mass(settings_.threads);  // set-up may have set masses (wet particles)
   collect_time_steps();
   walls_.set_time(time_);
-  const double range = interaction_range();
+  pairs_.set_hold_fields(pair_holds_);
+  walls_.set_hold_fields(wall_holds_);
+  const Ranges range = interaction_ranges();
   update_neighbors(true, range);
   compute_forces(range);
 }
@@ -116,12 +118,16 @@ StepContext Simulation::step_context(bool sample) {
   return ctx;
 }
 
-double Simulation::interaction_range() const {
-  double range = 0.0;
-  // Every plugin is asked: a process that manages pair state (liquid bridges
-  // up to their rupture distance) needs those pairs in the batch too.
-  for (const auto& slot : plugins_) range = std::max(range, slot.plugin().interaction_range());
-  return range;
+Simulation::Ranges Simulation::interaction_ranges() const {
+  Ranges r;
+  // Every plugin is asked: a process that manages pair state (liquid bridges)
+  // needs its pairs in the batch too.
+  for (const auto& slot : plugins_) {
+    r.batch = std::max(r.batch, slot.plugin().interaction_range());
+    r.list = std::max(r.list, slot.plugin().held_range());
+  }
+  r.list = std::max(r.list, r.batch);
+  return r;
 }
 
 void Simulation::reorder_store(const std::vector<std::int32_t>& new_to_old, std::size_t old_size) {
@@ -183,9 +189,10 @@ void Simulation::remove_outside_domain() {
   reorder_store(keep, n);
 }
 
-void Simulation::update_neighbors(bool force, double range) {
+void Simulation::update_neighbors(bool force, const Ranges& ranges) {
   const auto t0 = Clock::now();
   const std::size_t n = store_.size();
+  const double range = ranges.list;
   bool rebuild = force || needs_rebuild_ || neighbors_.needs_rebuild(store_.position.data(), n, range, settings_.threads);
   if (rebuild) {
     remove_outside_domain();
@@ -202,7 +209,8 @@ void Simulation::update_neighbors(bool force, double range) {
   stage_times_.neighbor += seconds_since(t0);
 }
 
-void Simulation::compute_forces(double range) {
+void Simulation::compute_forces(const Ranges& ranges) {
+  const double range = ranges.batch;
   const std::size_t n = store_.size();
   Vec3* f = store_.force.data();
   Vec3* t = store_.torque.data();
@@ -216,8 +224,10 @@ void Simulation::compute_forces(double range) {
   stage_times_.pair_geometry += seconds_since(t0);
   t0 = Clock::now();
   walls_.find_contacts(store_.position.data(), store_.velocity.data(), store_.angular_velocity.data(), store_.radius.data(),
-                       n, range, wall_contacts_);
+                       n, range, wall_contacts_, ranges.list);
   stage_times_.wall_contacts += seconds_since(t0);
+  pair_batch_total_ += pairs_.size();
+  wall_batch_total_ += wall_contacts_.size();
 
   PairBatch pb = pairs_.batch(neighbors_);
   WallBatch wb = wall_contacts_.batch(walls_.history().arrays());
@@ -294,7 +304,7 @@ void Simulation::step() {
   time_ = static_cast<double>(step_ + 1) * settings_.dt;
   walls_.set_time(time_);
   // 3.-4. neighbours, geometry, forces
-  const double range = interaction_range();
+  const Ranges range = interaction_ranges();
   update_neighbors(false, range);
   ++step_;
   compute_forces(range);

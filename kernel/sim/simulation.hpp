@@ -104,7 +104,14 @@ class Simulation {
   std::uint64_t particles_lost() const { return lost_; }
   void set_output_dir(const std::string& dir) { output_dir_ = dir; }
   std::uint64_t particle_steps() const { return particle_steps_; }
-  double interaction_range() const;
+  // Pairs and wall contacts closer than `batch` enter the batches; the
+  // neighbour list and wall candidates reach `list`, which also covers how far
+  // held pairs may open (Plugin::held_range).
+  struct Ranges { double batch = 0.0, list = 0.0; };
+  Ranges interaction_ranges() const;
+  // Batch sizes of the last step (pairs, wall contacts), summed over the run.
+  std::uint64_t pair_batch_total() const { return pair_batch_total_; }
+  std::uint64_t wall_batch_total() const { return wall_batch_total_; }
 
  private:
   class Declarer;
@@ -122,8 +129,8 @@ class Simulation {
   void apply_edits(Editor& editor);
   void remove_outside_domain();
   void reorder_store(const std::vector<std::int32_t>& new_to_old, std::size_t old_size);
-  void update_neighbors(bool force, double range);
-  void compute_forces(double range);
+  void update_neighbors(bool force, const Ranges& range);
+  void compute_forces(const Ranges& range);
   // Calls one force stage, measuring the plugin's share on sample steps.
   template <class F>
   void call_force_plugin(PluginSlot& slot, const char* stage, bool sample, const Vec3* forces, std::size_t n, F&& call);
@@ -164,6 +171,9 @@ class Simulation {
   // Roles of the plugins that declared they change mass, inertia or radius: the
   // inverse masses are refreshed after those stages only.
   std::uint32_t mass_change_roles_ = 0;
+  std::uint64_t pair_batch_total_ = 0, wall_batch_total_ = 0;
+  // History fields that hold their pairs (wall contacts) in the batch.
+  std::vector<PairHistoryId> pair_holds_, wall_holds_;
   std::vector<Vec3> snapshot_;
 };
 

@@ -49,10 +49,21 @@ class Simulation::Declarer final : public Declarations {
     return sim_.observables_.add(name, unit ? unit : "");
   }
   void changes_particle_mass() override { changes_mass_ = true; }
+  void hold_pairs(PairHistoryId field) override { hold(sim_.pair_holds_, field, sim_.neighbors_.history().fields().size()); }
+  void hold_wall_contacts(PairHistoryId field) override {
+    hold(sim_.wall_holds_, field, sim_.walls_.history().fields().size());
+  }
   bool changes_mass() const { return changes_mass_; }
 
  private:
   void provided(const std::string& key) { sim_.provided_fields_.push_back(key); }
+  void hold(std::vector<PairHistoryId>& holds, PairHistoryId field, std::size_t declared) {
+    if (!field.valid() || static_cast<std::size_t>(field.index) >= declared)
+      throw std::invalid_argument("plugin " + plugin_ + " asked to hold pairs by a history field it has not declared");
+    for (const PairHistoryId& h : holds)
+      if (h.index == field.index) return;
+    holds.push_back(field);
+  }
   Simulation& sim_;
   std::string plugin_;
   bool changes_mass_ = false;

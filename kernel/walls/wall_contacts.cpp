@@ -42,8 +42,15 @@ WallBatch WallContacts::batch(const HistoryArrays& history) {
   return b;
 }
 
+double WallSet::Reach::of(std::int32_t slot, bool active) const {
+  if (!active || holds->empty()) return range;
+  for (const PairHistoryId& h : *holds)
+    if (history->field_data(h)[static_cast<std::ptrdiff_t>(slot) * h.width] != 0.0) return held;
+  return range;
+}
+
 void WallSet::find_contacts(const Vec3* x, const Vec3* v, const Vec3* w, const double* r, std::size_t n,
-                            double range, WallContacts& out) {
+                            double range, WallContacts& out, double held_range) {
   if (!built_ || remap_pending_ || n + 1 != offsets_.size())
     throw std::logic_error("find_contacts: the candidate list was built for " + std::to_string(offsets_.size() - 1) +
                            " particles, called with " + std::to_string(n) +
@@ -70,6 +77,7 @@ void WallSet::find_contacts(const Vec3* x, const Vec3* v, const Vec3* w, const d
     return k < n_rows ? static_cast<std::size_t>(offsets_[static_cast<std::size_t>(rows_[k])]) : static_cast<std::size_t>(total);
   };
   out.reserve(static_cast<std::size_t>(total));
+  const Reach reach{range, std::max(range, held_range), &history_, &hold_fields_};
 #pragma omp parallel num_threads(team) if (team > 1)
   {
     const int t = omp_get_thread_num(), nt = omp_get_num_threads();
@@ -82,7 +90,7 @@ void WallSet::find_contacts(const Vec3* x, const Vec3* v, const Vec3* w, const d
     s.ended.clear();
     for (std::size_t k = begin; k < end; ++k) {
       const auto i = static_cast<std::size_t>(rows_[k]);
-      contacts_of_particle(i, x[i], v[i], w[i], r[i], range, s);
+      contacts_of_particle(i, x[i], v[i], w[i], r[i], reach, s);
     }
   }
   std::size_t count = 0;
@@ -100,7 +108,7 @@ void WallSet::find_contacts(const Vec3* x, const Vec3* v, const Vec3* w, const d
 }
 
 void WallSet::contacts_of_particle(std::size_t i, const Vec3& x, const Vec3& v, const Vec3& w, double r,
-                                   double range, ThreadScratch& scratch) {
+                                   const Reach& reach, ThreadScratch& scratch) {
   std::uint8_t* active = history_.active();
   const std::size_t end = static_cast<std::size_t>(offsets_[i + 1]);
   for (std::size_t s = static_cast<std::size_t>(offsets_[i]); s < end;) {
@@ -110,7 +118,7 @@ void WallSet::contacts_of_particle(std::size_t i, const Vec3& x, const Vec3& v, 
       std::size_t g = s + 1;
       const std::int32_t last = wall.first_element + wall.n_elements;
       while (g < end && elements_[g] < last) ++g;
-      mesh_group(i, wall, s, g, x, v, w, r, range, scratch);
+      mesh_group(i, wall, s, g, x, v, w, r, reach, scratch);
       s = g;
       continue;
     }
@@ -120,7 +128,7 @@ void WallSet::contacts_of_particle(std::size_t i, const Vec3& x, const Vec3& v, 
     else p = cylinder_point(x, wall.point, wall.dir, wall.radius, wall.length, wall.inside);
     const double gap = p.distance - r;
     const auto slot = static_cast<std::int32_t>(s);
-    if (p.valid && gap < range) {
+    if (p.valid && gap < reach.of(slot, active[s] != 0)) {
       active[s] = 1;
       emit(scratch, i, e, slot, wall, p.point, p.normal, gap, v, w, r);
     } else if (active[s]) {
@@ -132,7 +140,7 @@ void WallSet::contacts_of_particle(std::size_t i, const Vec3& x, const Vec3& v, 
 }
 
 void WallSet::mesh_group(std::size_t i, const Wall& wall, std::size_t begin, std::size_t end, const Vec3& x,
-                         const Vec3& v, const Vec3& w, double r, double range, ThreadScratch& scratch) {
+                         const Vec3& v, const Vec3& w, double r, const Reach& reach, ThreadScratch& scratch) {
   std::uint8_t* active = history_.active();
   const TriangleMesh& mesh = *wall.mesh;
   const Vec3 xb = wall.pose.to_body(x);
@@ -142,12 +150,19 @@ void WallSet::mesh_group(std::size_t i, const Wall& wall, std::size_t begin, std
   if (group.size() < m) group.resize(m);
   int kept = 0;
   bool has_face = false, has_other = false;
+  // A held contact may move on to a neighbouring triangle (and take its
+  // history along, below): the whole group is searched as far as it reaches.
+  double group_reach = reach.range;
+  for (std::size_t j = 0; j < m; ++j) {
+    const auto slot = static_cast<std::int32_t>(begin + j);
+    group_reach = std::max(group_reach, reach.of(slot, active[slot] != 0));
+  }
   for (std::size_t j = 0; j < m; ++j) {
     ThreadScratch::Eval& ev = group[j];
     ev.slot = static_cast<std::int32_t>(begin + j);
     ev.element = elements_[begin + j];
     WallPoint p;
-    ev.keep = mesh.closest_within(static_cast<std::size_t>(ev.element - wall.first_element), xb, r + range, p,
+    ev.keep = mesh.closest_within(static_cast<std::size_t>(ev.element - wall.first_element), xb, r + group_reach, p,
                                   &ev.feature);
     if (!ev.keep) continue;
     ev.point = p.point;

@@ -138,6 +138,9 @@ class WallSet {
   // Threads the detection loops may use (each uses fewer when it has little work).
   void set_threads(int threads) { threads_ = threads < 1 ? 1 : threads; }
   HistoryStore& history() { return history_; }
+  // Contacts whose first value of one of these history fields is non-zero are
+  // found up to `held_range` instead of `range` (Declarations::hold_wall_contacts).
+  void set_hold_fields(std::vector<PairHistoryId> fields) { hold_fields_ = std::move(fields); }
   // Returns true if the list was rebuilt.
   bool update_candidates(const Vec3* x, const double* r, std::size_t n, double range, double skin, bool force);
   // old_to_new[i]: new index of old particle i, or -1 if it was deleted; new
@@ -145,7 +148,7 @@ class WallSet {
   void remap_particles(const std::vector<std::int32_t>& old_to_new, std::size_t new_count);
   // Throws std::logic_error if n differs from the count of the last build.
   void find_contacts(const Vec3* x, const Vec3* v, const Vec3* w, const double* r, std::size_t n, double range,
-                     WallContacts& out);
+                     WallContacts& out, double held_range = 0.0);
   // The contacts that ended at the last find_contacts, in particle order.
   const std::vector<EndedWallContact>& ended_contacts() const { return ended_; }
   const std::vector<std::int32_t>& candidate_offsets() const { return offsets_; }
@@ -174,10 +177,17 @@ class WallSet {
   void build(const Vec3* x, const double* r, std::size_t n, double range, double skin);
   void collect_candidates(const Vec3& x, double r, double cutoff, ThreadScratch& scratch) const;
   void remap_history(std::size_t n);
-  void contacts_of_particle(std::size_t i, const Vec3& x, const Vec3& v, const Vec3& w, double r, double range,
+  // The gap below which a slot's contact counts: its range, or the held range.
+  struct Reach {
+    double range = 0.0, held = 0.0;
+    const HistoryStore* history = nullptr;
+    const std::vector<PairHistoryId>* holds = nullptr;
+    double of(std::int32_t slot, bool active) const;
+  };
+  void contacts_of_particle(std::size_t i, const Vec3& x, const Vec3& v, const Vec3& w, double r, const Reach& reach,
                             ThreadScratch& scratch);
   void mesh_group(std::size_t i, const Wall& wall, std::size_t begin, std::size_t end, const Vec3& x,
-                  const Vec3& v, const Vec3& w, double r, double range, ThreadScratch& scratch);
+                  const Vec3& v, const Vec3& w, double r, const Reach& reach, ThreadScratch& scratch);
   void emit(ThreadScratch& scratch, std::size_t i, std::int32_t element, std::int32_t slot, const Wall& wall,
             const Vec3& point, const Vec3& normal, double gap, const Vec3& v, const Vec3& w, double r);
   void move_history(std::int32_t from, std::int32_t to);
@@ -195,6 +205,7 @@ class WallSet {
   int threads_ = 1;
 
   HistoryStore history_;
+  std::vector<PairHistoryId> hold_fields_;
   std::vector<std::int32_t> offsets_{0}, elements_;
   std::vector<std::int32_t> rows_;  // particles with at least one candidate
   std::vector<EndedWallContact> ended_;

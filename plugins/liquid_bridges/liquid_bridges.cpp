@@ -24,12 +24,13 @@ namespace {
 using namespace granula;
 using namespace granula::liquid;
 
-// A bridge must still be in the batch on the step its gap passes h_rup, or the
-// kernel drops its history (and its liquid) with the pair. The range therefore
-// exceeds the largest rupture distance by this fraction, plus what the fastest
-// particle can travel in a few steps (a wall moving faster than every particle
-// is covered by the fraction for bridges of sub-millimetre rupture distance at
-// the rotor's speeds; a bridge lost anyway is reported as liquid_lost).
+// A bridged pair is held in the batch by its bridge volume (hold_pairs) until
+// its gap passes h_rup; the kernel's lists must still hold it then, or it drops
+// the history (and the liquid) with the pair. The held range therefore exceeds
+// the largest rupture distance by this fraction, plus what the fastest particle
+// can travel in a few steps (a wall moving faster than every particle is
+// covered by the fraction for bridges of sub-millimetre rupture distance at the
+// rotor's speeds; a bridge lost anyway is reported as liquid_lost).
 constexpr double kRuptureMargin = 0.1;
 constexpr double kMotionSteps = 4.0;
 
@@ -52,6 +53,10 @@ class LiquidBridges final : public Plugin {
     cell_received_ = d.wall_scalar(kLiquidReceivedField, FieldUse::kProvide, 0.0, "m^3");
     pair_bridge_ = d.pair_history(kBridgeHistory, BridgeLayout::kWidth, /*antisymmetric=*/false);
     wall_bridge_ = d.wall_history(kBridgeHistory, BridgeLayout::kWidth);
+    // The bridge volume holds its pair: zero after a rupture, non-zero while it lives.
+    static_assert(BridgeLayout::kVolume == 0, "the hold reads the first value of the bridge history");
+    d.hold_pairs(pair_bridge_);
+    d.hold_wall_contacts(wall_bridge_);
     obs_bridges_ = d.observable("n_bridges", "1");
     obs_particles_ = d.observable("liquid_on_particles", "m^3");
     obs_in_bridges_ = d.observable("liquid_in_bridges", "m^3");
@@ -78,7 +83,10 @@ class LiquidBridges final : public Plugin {
     update_range(p, walls);
   }
 
+  // Pairs that may form a bridge enter the batch by range; bridges stay in it
+  // by their hold, so unbridged pairs within rupture distance stay out.
   double interaction_range() const override { return range_; }
+  double held_range() const override { return held_range_; }
 
   void after_forces(const StepContext& ctx, const PairBatch& pairs, const WallBatch& walls,
                     ParticleEditor& /*editor*/) override {
@@ -111,8 +119,9 @@ class LiquidBridges final : public Plugin {
     ruptured_ += r.ruptured;
     bridges_ = r.bridges;
     bridge_volume_ = r.bridge_volume;
-    if (bridges_ > 0)
-      range_ = std::max(range_, (1.0 + kRuptureMargin) * r.max_rupture_distance + kMotionSteps * ctx.dt * max_speed(p));
+    held_range_ = bridges_ > 0
+                      ? (1.0 + kRuptureMargin) * r.max_rupture_distance + kMotionSteps * ctx.dt * max_speed(p)
+                      : 0.0;
   }
 
   void observe(const StepContext& ctx, ObservableSink& sink) override {
@@ -147,8 +156,7 @@ class LiquidBridges final : public Plugin {
 
  private:
   // The range for the next step: pairs that could form a bridge (gap below the
-  // largest possible sum of two films) and, set by after_forces, existing
-  // bridges up to their rupture distance. Returns whether any liquid exists.
+  // largest possible sum of two films). Returns whether any liquid exists.
   bool update_range(const ParticleView& p, const WallElementView& we) {
     const double* liquid = p.scalar(liquid_);
     // One pass over the liquid alone while the particles are dry (the cost of
@@ -190,6 +198,7 @@ class LiquidBridges final : public Plugin {
   ObservableId obs_bridges_, obs_particles_, obs_in_bridges_, obs_walls_, obs_injected_, obs_lost_, obs_film_, obs_formed_,
       obs_ruptured_;
   double range_ = 0.0;
+  double held_range_ = 0.0;  // existing bridges up to their rupture distance
   std::size_t bridges_ = 0, formed_ = 0, ruptured_ = 0;
   double bridge_volume_ = 0.0;
   double lost_ = 0.0;

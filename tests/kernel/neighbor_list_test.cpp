@@ -120,17 +120,17 @@ TEST(NeighborList, HistoryFollowsPairsAcrossRebuildAndResort) {
   auto spring = list.history().add_field("spring", 3, true);
   auto volume = list.history().add_field("volume", 1, false);
   list.build(c.x.data(), c.r.data(), c.x.size(), 0.0, 1);
-  // Tag every pair's history with its particle indices.
-  auto arrays = list.history().arrays();
+  // Give every pair a slot and tag its history with its particle indices.
+  for (std::size_t k = 0; k < list.size(); ++k) list.ensure_slot(k);
+  auto arrays = list.history().arrays();  // valid once the slots are handed out
   for (std::size_t i = 0; i < list.rows(); ++i)
     for (int k = list.offsets()[i]; k < list.offsets()[i + 1]; ++k) {
       const int j = list.neighbors()[k];
-      double* s = arrays.slot(spring, k);
+      double* s = arrays.slot(spring, list.slots()[k]);
       s[0] = static_cast<double>(i);
       s[1] = static_cast<double>(j);
       s[2] = 1.0;
-      arrays.slot(volume, k)[0] = static_cast<double>(i * 10000 + j);
-      list.history().active()[k] = 1;
+      arrays.slot(volume, list.slots()[k])[0] = static_cast<double>(i * 10000 + j);
     }
   const auto before = listed(list);
   // Plain rebuild with unchanged positions: every pair keeps its values.
@@ -139,8 +139,9 @@ TEST(NeighborList, HistoryFollowsPairsAcrossRebuildAndResort) {
   arrays = list.history().arrays();
   for (std::size_t i = 0; i < list.rows(); ++i)
     for (int k = list.offsets()[i]; k < list.offsets()[i + 1]; ++k) {
-      EXPECT_EQ(arrays.slot(spring, k)[0], static_cast<double>(i));
-      EXPECT_EQ(arrays.slot(spring, k)[1], static_cast<double>(list.neighbors()[k]));
+      ASSERT_GE(list.slots()[k], 0);
+      EXPECT_EQ(arrays.slot(spring, list.slots()[k])[0], static_cast<double>(i));
+      EXPECT_EQ(arrays.slot(spring, list.slots()[k])[1], static_cast<double>(list.neighbors()[k]));
     }
   // Reverse the particle order: pair (i, j) becomes (n-1-j, n-1-i), swapped,
   // so the antisymmetric spring flips sign and the volume does not.
@@ -160,14 +161,18 @@ TEST(NeighborList, HistoryFollowsPairsAcrossRebuildAndResort) {
     for (int k = list.offsets()[i]; k < list.offsets()[i + 1]; ++k) {
       const int j = list.neighbors()[k];
       const int oi = n - 1 - j, oj = n - 1 - static_cast<int>(i);  // original (oi < oj)
-      const double* s = arrays.slot(spring, k);
+      ASSERT_GE(list.slots()[k], 0);
+      const double* s = arrays.slot(spring, list.slots()[k]);
       EXPECT_EQ(s[0], -static_cast<double>(oi));
       EXPECT_EQ(s[1], -static_cast<double>(oj));
       EXPECT_EQ(s[2], -1.0);
-      EXPECT_EQ(arrays.slot(volume, k)[0], static_cast<double>(oi * 10000 + oj));
+      EXPECT_EQ(arrays.slot(volume, list.slots()[k])[0], static_cast<double>(oi * 10000 + oj));
       ++checked;
     }
   EXPECT_EQ(checked, before.size());
+  // The re-sort renumbered the slots in the new pair order: entry k has slot k.
+  for (std::size_t k = 0; k < list.size(); ++k) EXPECT_EQ(list.slots()[k], static_cast<std::int32_t>(k));
+  EXPECT_EQ(list.history().live(), before.size());
 }
 
 TEST(NeighborList, DeletedParticlesDropTheirPairs) {
@@ -176,12 +181,12 @@ TEST(NeighborList, DeletedParticlesDropTheirPairs) {
   list.configure({0, 0, 0}, {0.008, 0.008, 0.008}, 5e-4);
   auto tag = list.history().add_field("tag", 1, false);
   list.build(c.x.data(), c.r.data(), c.x.size(), 0.0, 1);
+  for (std::size_t k = 0; k < list.size(); ++k) list.ensure_slot(k);
   auto arrays = list.history().arrays();
   for (std::size_t i = 0; i < list.rows(); ++i)
-    for (int k = list.offsets()[i]; k < list.offsets()[i + 1]; ++k) {
-      arrays.slot(tag, k)[0] = static_cast<double>(i * 1000 + list.neighbors()[k]) + 1.0;
-      list.history().active()[k] = 1;
-    }
+    for (int k = list.offsets()[i]; k < list.offsets()[i + 1]; ++k)
+      arrays.slot(tag, list.slots()[k])[0] = static_cast<double>(i * 1000 + list.neighbors()[k]) + 1.0;
+  std::size_t pairs_kept = 0;
   // Delete every third particle and compact.
   std::vector<std::int32_t> old_to_new(c.x.size(), -1);
   Cloud kept;
@@ -193,12 +198,59 @@ TEST(NeighborList, DeletedParticlesDropTheirPairs) {
     kept.x.push_back(c.x[i]);
     kept.r.push_back(c.r[i]);
   }
+  for (std::size_t i = 0; i < c.x.size(); ++i)
+    for (int k = list.offsets()[i]; k < list.offsets()[i + 1]; ++k)
+      if (i % 3 != 0 && list.neighbors()[k] % 3 != 0) ++pairs_kept;
   list.remap_particles(old_to_new);
+  // The pairs of deleted particles gave their slots up with them.
+  EXPECT_EQ(list.history().live(), pairs_kept);
   list.build(kept.x.data(), kept.r.data(), kept.x.size(), 0.0, 1);
   arrays = list.history().arrays();
   for (std::size_t i = 0; i < list.rows(); ++i)
     for (int k = list.offsets()[i]; k < list.offsets()[i + 1]; ++k) {
       const int oi = original[i], oj = original[list.neighbors()[k]];
-      EXPECT_EQ(arrays.slot(tag, k)[0], static_cast<double>(oi * 1000 + oj) + 1.0);
+      ASSERT_GE(list.slots()[k], 0);
+      EXPECT_EQ(arrays.slot(tag, list.slots()[k])[0], static_cast<double>(oi * 1000 + oj) + 1.0);
     }
+}
+
+// Two re-orders before one build (particles left the domain, then the store
+// was re-sorted): the second starts from what the first made of the list.
+TEST(NeighborList, TwoRemapsBeforeARebuildCompose) {
+  Cloud c = random_cloud(300, 0.008, 5);
+  NeighborList list;
+  list.configure({0, 0, 0}, {0.008, 0.008, 0.008}, 5e-4);
+  auto tag = list.history().add_field("tag", 1, false);
+  list.build(c.x.data(), c.r.data(), c.x.size(), 0.0, 1);
+  for (std::size_t k = 0; k < list.size(); ++k) list.ensure_slot(k);
+  auto arrays = list.history().arrays();
+  for (std::size_t i = 0; i < list.rows(); ++i)
+    for (int k = list.offsets()[i]; k < list.offsets()[i + 1]; ++k)
+      arrays.slot(tag, list.slots()[k])[0] = static_cast<double>(i * 1000 + list.neighbors()[k]) + 1.0;
+  // First: drop particle 0 (everyone moves down one). Then: reverse the order.
+  const int n = static_cast<int>(c.x.size());
+  std::vector<std::int32_t> drop(c.x.size());
+  for (int i = 0; i < n; ++i) drop[i] = i - 1;
+  list.remap_particles(drop);
+  std::vector<std::int32_t> reverse(c.x.size() - 1);
+  for (int i = 0; i < n - 1; ++i) reverse[i] = n - 2 - i;
+  list.remap_particles(reverse);
+  Cloud now;
+  std::vector<int> original(c.x.size() - 1);
+  for (int i = 1; i < n; ++i) original[n - 1 - i] = i;  // old i -> i-1 -> n-2-(i-1)
+  for (int m = 0; m < n - 1; ++m) {
+    now.x.push_back(c.x[original[m]]);
+    now.r.push_back(c.r[original[m]]);
+  }
+  list.build(now.x.data(), now.r.data(), now.x.size(), 0.0, 1);
+  arrays = list.history().arrays();
+  std::size_t checked = 0;
+  for (std::size_t i = 0; i < list.rows(); ++i)
+    for (int k = list.offsets()[i]; k < list.offsets()[i + 1]; ++k) {
+      const int a = original[i], b = original[list.neighbors()[k]];
+      ASSERT_GE(list.slots()[k], 0);
+      EXPECT_EQ(arrays.slot(tag, list.slots()[k])[0], static_cast<double>(std::min(a, b) * 1000 + std::max(a, b)) + 1.0);
+      ++checked;
+    }
+  EXPECT_GT(checked, 100u);
 }

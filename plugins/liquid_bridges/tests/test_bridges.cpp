@@ -197,7 +197,7 @@ TEST(LiquidBridges, DrySceneHasNoRangeAndNoBridges) {
   doc["pipeline"][2] = bridges(0.0, 0.0);
   auto sim = granula::test::build(doc, dir);
   for (int s = 0; s < 500; ++s) sim->step();
-  EXPECT_EQ(sim->interaction_range(), 0.0);
+  EXPECT_EQ(sim->interaction_ranges().list, 0.0);
   EXPECT_EQ(observable(*sim, "n_bridges"), 0.0);
   EXPECT_EQ(observable(*sim, "mean_film_thickness"), 0.0);
 }

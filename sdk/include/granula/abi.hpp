@@ -16,7 +16,9 @@
 
 // Bump on any change to a type that crosses the plugin boundary (this file,
 // plugin.hpp, views.hpp, span.hpp, vec3.hpp, log.hpp).
-#define GRANULA_ABI_VERSION 1
+// 2: Declarations::changes_particle_mass, hold_pairs, hold_wall_contacts and
+//    Plugin::held_range.
+#define GRANULA_ABI_VERSION 2
 
 #define GRANULA_PP_CAT_(a, b) a##b
 #define GRANULA_PP_CAT(a, b) GRANULA_PP_CAT_(a, b)

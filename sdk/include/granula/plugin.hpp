@@ -56,6 +56,14 @@ class GRANULA_VISIBLE Declarations {
   // scenes without such a plugin pay nothing. Appended at the end of the
   // interface: plugins built before it existed never call it.
   virtual void changes_particle_mass() {}
+  // Pairs (wall contacts) whose first value of `field`, one of this plugin's
+  // pair_history (wall_history) fields, is non-zero stay in the batch whatever
+  // their gap, as far as the plugin's held_range(): a liquid bridge lives until
+  // it ruptures, while only pairs about to touch enter by interaction_range().
+  // The plugin lets a pair go by zeroing that value. (The kernel implements
+  // these; the defaults serve test doubles.)
+  virtual void hold_pairs(PairHistoryId /*field*/) {}
+  virtual void hold_wall_contacts(PairHistoryId /*field*/) {}
 
  protected:
   ~Declarations() = default;
@@ -175,9 +183,14 @@ class GRANULA_VISIBLE Plugin {
   virtual void report_time_step(const SetupContext& /*ctx*/, TimeStepReport& /*report*/) const {}
 
   // Largest gap (m, beyond contact) at which this plugin's forces act, or at
-  // which a process must see pairs, right now. Asked of every plugin once per
-  // step; the kernel sizes the neighbour cutoff and the batches from it.
+  // which a process must see pairs, right now: pairs closer than the largest
+  // range of the pipeline enter the batches. Asked of every plugin once per step.
   virtual double interaction_range() const { return 0.0; }
+  // Largest gap to which a pair (wall contact) this plugin holds
+  // (Declarations::hold_pairs) may open before the plugin lets it go, right
+  // now. The neighbour cutoff and wall candidates cover it, so a held pair
+  // never drops out of the lists.
+  virtual double held_range() const { return 0.0; }
 
   // Role kRoleSource: before the step.
   virtual void sources(const StepContext& /*ctx*/, ParticleEditor& /*editor*/) {}
