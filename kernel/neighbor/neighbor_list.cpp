@@ -168,6 +168,17 @@ void NeighborList::carry_history(int threads) {
   // Pairs that left the list give their slots back, in entry order (repeatable).
   for (const std::int32_t s : prev_slot_of_)
     if (s >= 0) history_.release(s);
+  // Renumber the live slots in list order, which is batch order: the force
+  // plugins then read history nearly sequentially until the next rebuild
+  // (slots handed out in between come from the free list, anywhere). Copies
+  // only live history, a few bytes per contact.
+  order_.clear();
+  for (std::int32_t& s : slot_of_)
+    if (s >= 0) {
+      order_.push_back(s);
+      s = static_cast<std::int32_t>(order_.size() - 1);
+    }
+  history_.compact(order_, {});
   prev_is_current_ = true;
 }
 

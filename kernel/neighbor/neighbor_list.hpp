@@ -79,6 +79,7 @@ class NeighborList {
 
   std::vector<std::vector<std::int32_t>> thread_rows_;
   std::vector<std::int32_t> row_count_;
+  std::vector<std::int32_t> order_;  // scratch of carry_history
   HistoryPool history_;
 };
 

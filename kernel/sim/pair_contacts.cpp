@@ -35,12 +35,6 @@ PairContacts::Holds PairContacts::holds_of(const HistoryArrays& arrays) const {
   return h;
 }
 
-bool PairContacts::Holds::any(std::int32_t slot) const {
-  for (int h = 0; h < count; ++h)
-    if (first[h][static_cast<std::ptrdiff_t>(slot) * width[h]] != 0.0) return true;
-  return false;
-}
-
 void PairContacts::build(NeighborList& list, const ParticleView& p, double range, double time, int threads,
                          std::vector<EndedContact>& ended) {
   const std::size_t n = list.rows();
@@ -98,12 +92,15 @@ void PairContacts::build(NeighborList& list, const ParticleView& p, double range
         const double reach = ri + r[j] + range;
         const double dist2 = norm2(d);
         const std::int32_t s = slot_of[k];
-        if (dist2 >= reach * reach && (s < 0 || !holds.any(s))) {
-          if (s >= 0) {
+        if (dist2 >= reach * reach) {
+          // Most entries: out of range and never in the batch. Tested first,
+          // so that the rarer paths' calls cost this one no register spills.
+          if (s < 0) continue;
+          if (!holds.any(s)) [[unlikely]] {
             if (record.valid()) log_contact(arrays.slot(record, s), false, time, ids[i], ids[j], b.ended);
             b.leaving.push_back(k);
+            continue;
           }
-          continue;
         }
         const double dist = std::sqrt(dist2);
         const Vec3 nrm = dist > 0.0 ? d / dist : Vec3{0.0, 0.0, 1.0};

@@ -69,7 +69,11 @@ class PairContacts {
     int count = 0;
     const double* first[kMax] = {};
     int width[kMax] = {};
-    bool any(std::int32_t slot) const;
+    bool any(std::int32_t slot) const {
+      for (int h = 0; h < count; ++h)
+        if (first[h][static_cast<std::ptrdiff_t>(slot) * width[h]] != 0.0) return true;
+      return false;
+    }
   };
   Holds holds_of(const HistoryArrays& arrays) const;
   std::vector<PairHistoryId> hold_fields_;
