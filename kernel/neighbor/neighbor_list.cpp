@@ -18,28 +18,42 @@ constexpr double kMaxCellsPerParticle = 8.0;
 constexpr double kMinCells = 1024.0;
 }  // namespace
 
-void NeighborList::configure(const Vec3& lo, const Vec3& hi, double skin) {
+void NeighborList::configure(const Vec3& lo, const Vec3& hi, double skin, double inner_skin) {
   lo_ = lo;
   hi_ = hi;
   skin_ = skin;
+  inner_skin_ = inner_skin < 0.0 ? skin : std::min(inner_skin, skin);
 }
 
-bool NeighborList::needs_rebuild(const Vec3* x, std::size_t n, double range, int threads) const {
-  if (built_range_ < 0.0 || reference_.size() != n) return true;
+NeighborList::RebuildNeed NeighborList::check(const Vec3* x, std::size_t n, double list_range, double batch_range,
+                                              int threads) const {
+  RebuildNeed need;
+  if (built_range_ < 0.0 || reference_.size() != n || inner_reference_.size() != n) {
+    need.list = need.inner = true;
+    return need;
+  }
   // A pair missing from the list had gap >= built_range + skin; two particles
-  // that moved at most d each have since closed it by at most 2 d, and the
-  // pairs that matter now are those with gap < range. So the list holds them
-  // all while 2 d + (range - built_range) < skin: a growing range uses up the
-  // skin instead of forcing a rebuild on every step it grows.
-  const double budget = skin_ - std::max(0.0, range - built_range_);
-  if (budget <= 0.0) return true;
-  const double limit2 = 0.25 * budget * budget;
-  bool moved = false;
-  // One distance per particle: cheap, so threads only for large stores.
+  // that moved at most d each have since closed it by at most 2 d. The list
+  // holds every pair within `list_range` while 2 d + (list_range -
+  // built_range) < skin: a growing range uses up the skin instead of forcing a
+  // rebuild on every step it grows. The inner list likewise, with its own skin
+  // and the batch range.
+  double d_list = 0.0, d_inner = 0.0;  // squared
+  // One pass, two distances per particle: cheap, so threads only for large stores.
   const int team = team_size(threads, n, 8 * kMinItemsPerThread);
-#pragma omp parallel for schedule(static) reduction(|| : moved) num_threads(team) if (team > 1)
-  for (std::size_t i = 0; i < n; ++i) moved = moved || norm2(x[i] - reference_[i]) > limit2;
-  return moved;
+#pragma omp parallel for schedule(static) reduction(max : d_list, d_inner) num_threads(team) if (team > 1)
+  for (std::size_t i = 0; i < n; ++i) {
+    d_list = std::max(d_list, norm2(x[i] - reference_[i]));
+    d_inner = std::max(d_inner, norm2(x[i] - inner_reference_[i]));
+  }
+  const double moved_list = 2.0 * std::sqrt(d_list), moved_inner = 2.0 * std::sqrt(d_inner);
+  need.list = moved_list + std::max(0.0, list_range - built_range_) >= skin_;
+  need.inner = moved_inner + std::max(0.0, batch_range - inner_built_range_) >= inner_skin_;
+  // A new inner list is complete only if the pairs missing from the list
+  // (gap >= built_range + skin - moved_list now) are beyond its reach.
+  if (need.inner && moved_list + std::max(0.0, batch_range - built_range_) >= skin_ - inner_skin_) need.list = true;
+  need.inner = need.inner || need.list;
+  return need;
 }
 
 void NeighborList::bin(const Vec3* x, std::size_t n, double cell) {
@@ -69,7 +83,8 @@ void NeighborList::bin(const Vec3* x, std::size_t n, double cell) {
   for (std::size_t i = 0; i < n; ++i) cell_items_[static_cast<std::size_t>(fill[cell_of_[i]]++)] = static_cast<std::int32_t>(i);
 }
 
-void NeighborList::build(const Vec3* x, const double* r, std::size_t n, double range, int threads) {
+void NeighborList::build(const Vec3* x, const double* r, std::size_t n, double range, int threads,
+                         double batch_range) {
   // Keep the old list (in the current index space) to carry the slots over;
   // after a remap, remap_particles() has already put it there.
   if (prev_is_current_) {
@@ -138,6 +153,58 @@ void NeighborList::build(const Vec3* x, const double* r, std::size_t n, double r
   built_range_ = range;
   ++rebuilds_;
   carry_history(threads);
+  build_inner(x, r, batch_range < 0.0 ? range : std::min(batch_range, range), threads);
+}
+
+void NeighborList::build_inner(const Vec3* x, const double* r, double batch_range, int threads) {
+  const std::size_t n = rows();
+  const double pad = batch_range + inner_skin_;
+  threads = team_size(threads, n, kMinItemsPerThread);
+  inner_thread_j_.resize(static_cast<std::size_t>(threads));
+  inner_thread_k_.resize(static_cast<std::size_t>(threads));
+  inner_offsets_.assign(n + 1, 0);
+  inner_j_.clear();
+  inner_k_.clear();
+#pragma omp parallel num_threads(threads) if (threads > 1)
+  {
+    const int t = omp_get_thread_num();
+    const int nt = omp_get_num_threads();
+    // As in build(): thread 0 writes straight into the inner list.
+    auto& out_j = t == 0 ? inner_j_ : inner_thread_j_[static_cast<std::size_t>(t)];
+    auto& out_k = t == 0 ? inner_k_ : inner_thread_k_[static_cast<std::size_t>(t)];
+    out_j.clear();
+    out_k.clear();
+    const std::size_t i0 = n * static_cast<std::size_t>(t) / static_cast<std::size_t>(nt);
+    const std::size_t i1 = n * static_cast<std::size_t>(t + 1) / static_cast<std::size_t>(nt);
+    for (std::size_t i = i0; i < i1; ++i) {
+      const Vec3 xi = x[i];
+      for (std::int32_t k = offsets_[i]; k < offsets_[i + 1]; ++k) {
+        const std::int32_t j = neighbors_[static_cast<std::size_t>(k)];
+        const double cut = r[i] + r[j] + pad;
+        if (slot_of_[static_cast<std::size_t>(k)] < 0 && norm2(x[j] - xi) >= cut * cut) continue;
+        out_j.push_back(j);
+        out_k.push_back(k);
+      }
+      inner_offsets_[i + 1] = static_cast<std::int32_t>(out_j.size());  // within the thread's block
+    }
+  }
+  // Thread blocks to global offsets, then the other threads' items appended.
+  std::int32_t base = 0;
+  for (int t = 0; t < threads; ++t) {
+    const std::size_t i0 = n * static_cast<std::size_t>(t) / static_cast<std::size_t>(threads);
+    const std::size_t i1 = n * static_cast<std::size_t>(t + 1) / static_cast<std::size_t>(threads);
+    for (std::size_t i = i0; i < i1; ++i) inner_offsets_[i + 1] += base;
+    base = i1 > i0 ? inner_offsets_[i1] : base;
+    if (t > 0) {
+      inner_j_.insert(inner_j_.end(), inner_thread_j_[static_cast<std::size_t>(t)].begin(),
+                      inner_thread_j_[static_cast<std::size_t>(t)].end());
+      inner_k_.insert(inner_k_.end(), inner_thread_k_[static_cast<std::size_t>(t)].begin(),
+                      inner_thread_k_[static_cast<std::size_t>(t)].end());
+    }
+  }
+  inner_reference_.assign(x, x + n);
+  inner_built_range_ = batch_range;
+  ++inner_rebuilds_;
 }
 
 void NeighborList::carry_history(int threads) {

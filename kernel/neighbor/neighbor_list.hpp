@@ -18,15 +18,39 @@ namespace granula::kernel {
 class NeighborList {
  public:
   // The grid covers [lo, hi]; particles outside are clamped into edge cells
-  // (the kernel removes particles that leave the domain).
-  void configure(const Vec3& lo, const Vec3& hi, double skin);
+  // (the kernel removes particles that leave the domain). inner_skin: the
+  // inner list's skin (see below), at most `skin`.
+  void configure(const Vec3& lo, const Vec3& hi, double skin, double inner_skin = -1.0);
 
-  // True when a particle moved more than half the skin left since the last
-  // build: the skin minus the growth of the interaction range since then.
-  bool needs_rebuild(const Vec3* x, std::size_t n, double range, int threads) const;
+  // One pass over the positions. `list`: a particle moved more than half the
+  // skin left since the last build (the skin minus the growth of `list_range`
+  // since then). `inner`: the same for the inner list, its skin and
+  // `batch_range`; the list is then also rebuilt if it has moved too far to
+  // give a complete inner list.
+  struct RebuildNeed { bool list = false, inner = false; };
+  RebuildNeed check(const Vec3* x, std::size_t n, double list_range, double batch_range, int threads) const;
+  bool needs_rebuild(const Vec3* x, std::size_t n, double range, int threads) const {
+    return check(x, n, range, range, threads).list;
+  }
 
-  // Rebuilds the list; history of surviving pairs is carried over.
-  void build(const Vec3* x, const double* r, std::size_t n, double range, int threads);
+  // Rebuilds the list (history of surviving pairs is carried over), then the
+  // inner list for `batch_range` (< 0: range).
+  void build(const Vec3* x, const double* r, std::size_t n, double range, int threads, double batch_range = -1.0);
+
+  // The inner list: the entries of the list that can enter the batch before
+  // the next inner rebuild, rebuilt from the list (no cell search) whenever a
+  // particle moved half the inner skin. An entry is in it when its gap is below
+  // batch_range + inner skin, or when it holds a history slot (a pair in the
+  // batch or held there). The batch scans it instead of the whole list: in a
+  // rotor's loose bed it is a tenth of the list, and it is rebuilt every ten
+  // steps or so instead of the list's hundreds. Row i: inner_offsets()[i] to
+  // [i + 1]; each item names j and the list entry (for the slot).
+  void build_inner(const Vec3* x, const double* r, double batch_range, int threads);
+  const std::vector<std::int32_t>& inner_offsets() const { return inner_offsets_; }
+  const std::vector<std::int32_t>& inner_neighbors() const { return inner_j_; }
+  const std::vector<std::int32_t>& inner_entries() const { return inner_k_; }
+  std::uint64_t inner_rebuild_count() const { return inner_rebuilds_; }
+  double inner_skin() const { return inner_skin_; }
 
   // The store was re-ordered or particles were deleted (old_to_new[i] = new
   // index or -1). Must be followed by build(); history follows the particles,
@@ -69,6 +93,13 @@ class NeighborList {
   std::vector<Vec3> reference_;
   double built_range_ = -1.0;
   std::uint64_t rebuilds_ = 0;
+
+  double inner_skin_ = 0.0;
+  std::vector<std::int32_t> inner_offsets_, inner_j_, inner_k_;
+  std::vector<std::vector<std::int32_t>> inner_thread_j_, inner_thread_k_;
+  std::vector<Vec3> inner_reference_;
+  double inner_built_range_ = -1.0;
+  std::uint64_t inner_rebuilds_ = 0;
 
   std::vector<std::int32_t> slot_of_;  // per entry
 

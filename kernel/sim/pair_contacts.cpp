@@ -45,8 +45,10 @@ void PairContacts::build(NeighborList& list, const ParticleView& p, double range
   row_begin_.assign(static_cast<std::size_t>(threads) + 1, 0);
   pair_begin_.assign(static_cast<std::size_t>(threads) + 1, 0);
   ids_ = p.id;
-  const auto& off = list.offsets();
-  const auto& nb = list.neighbors();
+  // The inner list: every pair that can be in the batch now.
+  const auto& off = list.inner_offsets();
+  const auto& nb = list.inner_neighbors();
+  const std::int32_t* entry_p = list.inner_entries().data();
   HistoryArrays arrays = list.history().arrays();
   std::int32_t* slot_of = list.slots();
   const PairHistoryId record = record_;
@@ -63,7 +65,7 @@ void PairContacts::build(NeighborList& list, const ParticleView& p, double range
   // plugin holds it (a liquid bridge up to its rupture distance). Slots are
   // handed out and taken back after the parallel part, in thread order: the
   // pool is not thread-safe, and slot numbers stay repeatable.
-#pragma omp parallel num_threads(threads) firstprivate(x, v, w, r, off_p, nb_p, ids, slot_of, arrays, record, holds, range, time)
+#pragma omp parallel num_threads(threads) firstprivate(x, v, w, r, off_p, nb_p, entry_p, ids, slot_of, arrays, record, holds, range, time)
   {
     const int t = omp_get_thread_num();
     ThreadBuffer& b = threads_[static_cast<std::size_t>(t)];
@@ -75,10 +77,12 @@ void PairContacts::build(NeighborList& list, const ParticleView& p, double range
     const std::size_t i0 = n * static_cast<std::size_t>(t) / static_cast<std::size_t>(threads);
     const std::size_t i1 = n * static_cast<std::size_t>(t + 1) / static_cast<std::size_t>(threads);
     row_begin_[static_cast<std::size_t>(t)] = i0;
-    for (std::size_t i = i0; i < i1; ++i) {
-      const Vec3 xi = x[i];
-      const double ri = r[i];
-      cols.reserve(cols.size + static_cast<std::size_t>(off_p[i + 1] - off_p[i]));
+    // Rows in chunks: room for a whole chunk's pairs is reserved at once, and
+    // the output pointers are loaded once per chunk rather than per row.
+    constexpr std::size_t kChunkRows = 64;
+    for (std::size_t i_chunk = i0; i_chunk < i1; i_chunk += kChunkRows) {
+      const std::size_t i_end = std::min(i1, i_chunk + kChunkRows);
+      cols.reserve(cols.size + static_cast<std::size_t>(off_p[i_end] - off_p[i_chunk]));
       std::int32_t* out_i = cols.i.get();
       std::int32_t* out_j = cols.j.get();
       std::int32_t* out_slot = cols.slot.get();
@@ -86,35 +90,40 @@ void PairContacts::build(NeighborList& list, const ParticleView& p, double range
       Vec3* out_v = cols.v_rel.get();
       double* out_gap = cols.gap.get();
       std::size_t c = cols.size;
-      for (std::int32_t k = off_p[i]; k < off_p[i + 1]; ++k) {
-        const std::int32_t j = nb_p[k];
-        const Vec3 d = x[j] - xi;
-        const double reach = ri + r[j] + range;
-        const double dist2 = norm2(d);
-        const std::int32_t s = slot_of[k];
-        if (dist2 >= reach * reach) {
-          // Most entries: out of range and never in the batch. Tested first,
-          // so that the rarer paths' calls cost this one no register spills.
-          if (s < 0) continue;
-          if (!holds.any(s)) [[unlikely]] {
-            if (record.valid()) log_contact(arrays.slot(record, s), false, time, ids[i], ids[j], b.ended);
-            b.leaving.push_back(k);
-            continue;
+      for (std::size_t i = i_chunk; i < i_end; ++i) {
+        const Vec3 xi = x[i];
+        const double ri = r[i];
+        for (std::int32_t q = off_p[i]; q < off_p[i + 1]; ++q) {
+          const std::int32_t j = nb_p[q];
+          const std::int32_t k = entry_p[q];  // the list entry: it keeps the slot
+          const Vec3 d = x[j] - xi;
+          const double reach = ri + r[j] + range;
+          const double dist2 = norm2(d);
+          const std::int32_t s = slot_of[k];
+          if (dist2 >= reach * reach) {
+            // Most entries: out of range and never in the batch. Tested first,
+            // so that the rarer paths' calls cost this one no register spills.
+            if (s < 0) continue;
+            if (!holds.any(s)) [[unlikely]] {
+              if (record.valid()) log_contact(arrays.slot(record, s), false, time, ids[i], ids[j], b.ended);
+              b.leaving.push_back(k);
+              continue;
+            }
           }
+          const double dist = std::sqrt(dist2);
+          const Vec3 nrm = dist > 0.0 ? d / dist : Vec3{0.0, 0.0, 1.0};
+          const double gap = dist - ri - r[j];
+          const double ci = ri + 0.5 * gap, cj = r[j] + 0.5 * gap;
+          out_i[c] = static_cast<std::int32_t>(i);
+          out_j[c] = j;
+          out_slot[c] = s;
+          out_n[c] = nrm;
+          out_gap[c] = gap;
+          out_v[c] = v[i] - v[j] + cross(w[i], ci * nrm) + cross(w[j], cj * nrm);
+          if (s < 0) b.fresh.push_back({static_cast<std::int32_t>(c), k});
+          else if (record.valid()) log_contact(arrays.slot(record, s), gap < 0.0, time, ids[i], ids[j], b.ended);
+          ++c;
         }
-        const double dist = std::sqrt(dist2);
-        const Vec3 nrm = dist > 0.0 ? d / dist : Vec3{0.0, 0.0, 1.0};
-        const double gap = dist - ri - r[j];
-        const double ci = ri + 0.5 * gap, cj = r[j] + 0.5 * gap;
-        out_i[c] = static_cast<std::int32_t>(i);
-        out_j[c] = j;
-        out_slot[c] = s;
-        out_n[c] = nrm;
-        out_gap[c] = gap;
-        out_v[c] = v[i] - v[j] + cross(w[i], ci * nrm) + cross(w[j], cj * nrm);
-        if (s < 0) b.fresh.push_back({static_cast<std::int32_t>(c), k});
-        else if (record.valid()) log_contact(arrays.slot(record, s), gap < 0.0, time, ids[i], ids[j], b.ended);
-        ++c;
       }
       cols.size = c;
     }

@@ -42,10 +42,12 @@ nlohmann::json make_summary(Simulation& sim, double wall, double timed_wall, std
   s["timed_wall_time_s"] = timed_wall;
   s["particle_steps_per_s"] = timed_wall > 0 ? static_cast<double>(timed_particle_steps) / timed_wall : 0.0;
   s["neighbor_rebuilds"] = sim.neighbors().rebuild_count();
+  s["inner_list_rebuilds"] = sim.neighbors().inner_rebuild_count();
   s["wall_candidate_rebuilds"] = sim.walls().rebuild_count();
   // List sizes at the end: entries per particle say what each step's scans cost.
   const double n_now = std::max<double>(1.0, static_cast<double>(sim.store().size()));
   s["neighbor_entries_per_particle"] = static_cast<double>(sim.neighbors().size()) / n_now;
+  s["inner_entries_per_particle"] = static_cast<double>(sim.neighbors().inner_neighbors().size()) / n_now;
   s["wall_candidates_per_particle"] = static_cast<double>(sim.walls().candidate_stats().entries) / n_now;
   // Batch sizes over the run: the pairs and wall contacts the force plugins saw.
   const double p_steps = std::max<double>(1.0, static_cast<double>(sim.particle_steps()));

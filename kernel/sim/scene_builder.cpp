@@ -41,6 +41,7 @@ SimulationSettings read_settings(const LoadedConfig& config, const SceneOptions&
     throw SceneError(where(config, "/domain") + ": max must exceed min in every coordinate");
   s.skin = d.at("neighbor").at("skin").get<double>();
   s.sort_every_rebuilds = d.at("neighbor").at("sort_every_rebuilds").get<int>();
+  s.inner_skin_fraction = d.at("neighbor").at("inner_skin_fraction").get<double>();
   const json& out = d.at("output");
   s.output_interval = out.at("interval").get<double>();
   s.progress_interval_s = out.at("progress_interval_s").get<double>();

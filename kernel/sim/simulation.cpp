@@ -33,7 +33,8 @@ ObservableId ObservableTable::add(const std::string& name, const std::string& un
 // ---- set-up -----------------------------------------------------------------
 
 Simulation::Simulation(SimulationSettings settings) : settings_(std::move(settings)) {
-  neighbors_.configure(settings_.domain_min, settings_.domain_max, settings_.skin);
+  neighbors_.configure(settings_.domain_min, settings_.domain_max, settings_.skin,
+                       settings_.inner_skin_fraction * settings_.skin);
   walls_.set_threads(settings_.threads);
   static const char* kCore[][2] = {{"n_particles", "1"},       {"kinetic_energy", "J"}, {"rotational_energy", "J"},
                                    {"mean_speed", "m/s"},      {"mean_contact_force", "N"}, {"n_contacts", "1"},
@@ -193,7 +194,10 @@ void Simulation::update_neighbors(bool force, const Ranges& ranges) {
   const auto t0 = Clock::now();
   const std::size_t n = store_.size();
   const double range = ranges.list;
-  bool rebuild = force || needs_rebuild_ || neighbors_.needs_rebuild(store_.position.data(), n, range, settings_.threads);
+  NeighborList::RebuildNeed need;
+  if (force || needs_rebuild_) need.list = need.inner = true;
+  else need = neighbors_.check(store_.position.data(), n, range, ranges.batch, settings_.threads);
+  const bool rebuild = need.list;
   if (rebuild) {
     remove_outside_domain();
     if (settings_.sort_every_rebuilds > 0 && ++rebuilds_since_sort_ >= static_cast<std::uint64_t>(settings_.sort_every_rebuilds) &&
@@ -202,8 +206,10 @@ void Simulation::update_neighbors(bool force, const Ranges& ranges) {
       const std::vector<std::int32_t> order = neighbors_.cell_order();
       reorder_store(order, store_.size());
     }
-    neighbors_.build(store_.position.data(), store_.radius.data(), store_.size(), range, settings_.threads);
+    neighbors_.build(store_.position.data(), store_.radius.data(), store_.size(), range, settings_.threads, ranges.batch);
     needs_rebuild_ = false;
+  } else if (need.inner) {
+    neighbors_.build_inner(store_.position.data(), store_.radius.data(), ranges.batch, settings_.threads);
   }
   walls_.update_candidates(store_.position.data(), store_.radius.data(), store_.size(), range, settings_.skin, rebuild);
   stage_times_.neighbor += seconds_since(t0);

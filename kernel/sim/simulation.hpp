@@ -37,6 +37,7 @@ struct SimulationSettings {
   double skin = 1e-3;
   Vec3 domain_min, domain_max;
   int sort_every_rebuilds = 2;
+  double inner_skin_fraction = 0.1;  // the inner list's skin, a fraction of `skin`
   double expected_impact_speed = 5.0;
   std::uint64_t sample_every = 100;  // steps between per-plugin force-share samples
 };

@@ -254,3 +254,92 @@ TEST(NeighborList, TwoRemapsBeforeARebuildCompose) {
     }
   EXPECT_GT(checked, 100u);
 }
+
+namespace {
+std::set<std::pair<int, int>> inner_listed(const NeighborList& list) {
+  std::set<std::pair<int, int>> pairs;
+  const auto& off = list.inner_offsets();
+  for (std::size_t i = 0; i + 1 < off.size(); ++i)
+    for (int q = off[i]; q < off[i + 1]; ++q) {
+      pairs.insert({static_cast<int>(i), list.inner_neighbors()[q]});
+      // The entry it names is the same pair in the Verlet list.
+      const int k = list.inner_entries()[q];
+      EXPECT_GE(k, list.offsets()[i]);
+      EXPECT_LT(k, list.offsets()[i + 1]);
+      EXPECT_EQ(list.neighbors()[k], list.inner_neighbors()[q]);
+    }
+  return pairs;
+}
+}  // namespace
+
+// The inner list is exactly the pairs within batch range + inner skin (plus
+// pairs holding a slot), for any thread count.
+TEST(NeighborList, InnerListIsThePairsWithinItsSkin) {
+  const Cloud c = random_cloud(2000, 0.02, 11);
+  const double skin = 4e-4, inner = 1e-4, batch = 2e-5;
+  for (int threads : {1, 2, 3}) {
+    NeighborList list;
+    list.configure({0, 0, 0}, {0.02, 0.02, 0.02}, skin, inner);
+    list.build(c.x.data(), c.r.data(), c.x.size(), 1e-4, threads, batch);
+    EXPECT_EQ(inner_listed(list), brute_force(c, batch + inner)) << threads << " threads";
+  }
+  // A pair with a slot is in the inner list however far apart.
+  NeighborList list;
+  list.configure({0, 0, 0}, {0.02, 0.02, 0.02}, skin, inner);
+  list.build(c.x.data(), c.r.data(), c.x.size(), 1e-4, 1, batch);
+  const auto near = brute_force(c, batch + inner);
+  std::size_t far_entry = list.size();
+  for (std::size_t i = 0; i < list.rows() && far_entry == list.size(); ++i)
+    for (int k = list.offsets()[i]; k < list.offsets()[i + 1]; ++k)
+      if (!near.count({static_cast<int>(i), list.neighbors()[k]})) {
+        far_entry = static_cast<std::size_t>(k);
+        break;
+      }
+  ASSERT_LT(far_entry, list.size());
+  list.ensure_slot(far_entry);
+  list.build_inner(c.x.data(), c.r.data(), batch, 1);
+  EXPECT_EQ(inner_listed(list).size(), near.size() + 1);
+}
+
+// Moves within the inner skin's budget keep every pair within the batch range
+// in the inner list; the check asks for a new inner list (and only that) past
+// it, and for a new Verlet list once that one could no longer give a
+// complete inner list.
+TEST(NeighborList, InnerListCheckKeepsEveryPairInRange) {
+  Cloud c = random_cloud(600, 0.01, 12);
+  const double skin = 5e-4, inner = 1e-4, batch = 1e-5;
+  NeighborList list;
+  list.configure({0, 0, 0}, {0.01, 0.01, 0.01}, skin, inner);
+  list.build(c.x.data(), c.r.data(), c.x.size(), batch, 1, batch);
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  const double step = 0.45 * inner / std::sqrt(3.0);  // |d| < 0.45 inner: 2 d < inner
+  for (auto& x : c.x) x += Vec3{u(rng), u(rng), u(rng)} * step;
+  auto need = list.check(c.x.data(), c.x.size(), batch, batch, 1);
+  ASSERT_FALSE(need.inner);
+  ASSERT_FALSE(need.list);
+  const auto in_inner = inner_listed(list);
+  for (std::size_t i = 0; i < c.x.size(); ++i)
+    for (std::size_t j = i + 1; j < c.x.size(); ++j)
+      if (std::sqrt(norm2(c.x[j] - c.x[i])) - c.r[i] - c.r[j] < batch) {
+        EXPECT_TRUE(in_inner.count({static_cast<int>(i), static_cast<int>(j)})) << i << "-" << j;
+      }
+  // One particle past half the inner skin: a new inner list, the Verlet list stays.
+  c.x[5].x += 0.8 * inner;  // its x moved by at least 0.54 inner, at most 1.06
+  need = list.check(c.x.data(), c.x.size(), batch, batch, 1);
+  EXPECT_TRUE(need.inner);
+  EXPECT_FALSE(need.list);
+  list.build_inner(c.x.data(), c.r.data(), batch, 1);
+  std::set<std::pair<int, int>> want;  // within its reach, among the Verlet list's pairs
+  const auto verlet = listed(list);
+  for (const auto& p : brute_force(c, batch + inner)) {
+    if (verlet.count(p)) want.insert(p);
+  }
+  EXPECT_EQ(inner_listed(list), want);
+  // Moved so far since the Verlet build that a new inner list could miss
+  // pairs (2 d > skin - inner skin): both are rebuilt.
+  c.x[5].x += 0.5 * (skin - inner);
+  need = list.check(c.x.data(), c.x.size(), batch, batch, 1);
+  EXPECT_TRUE(need.inner);
+  EXPECT_TRUE(need.list);
+}
