@@ -142,6 +142,32 @@ inline double effective_damping(DamperScheme scheme, double damping, double redu
   return damping;
 }
 
+// The same schemes written with the mobility 1/m* instead of m*, as a batch
+// loop has it without a division: 1/m_i + 1/m_j for a pair (and the rotational
+// terms for the tangential motion, viscous_lubrication_physics.hpp). Then
+// x = c dt / m* = c dt mobility, and the exponential coefficient
+// m* (1 - exp(-x)) / dt is -expm1(-x) / (dt mobility). Equal to the forms
+// above up to rounding; mobility 0 (m* = +inf) gives c, like m* = +inf there.
+inline double exponential_coefficient_with_mobility(double damping, double mobility, double dt) {
+  if (!(dt > 0.0) || !(mobility > 0.0) || !(damping > 0.0)) return damping;
+  const double x = damping * dt * mobility;
+  if (!(x > 0.0)) return damping;  // underflow: the dt -> 0 limit
+  // The series of ExponentialDamper: the common case, no library call.
+  if (x < 1e-4) return damping * (1.0 - x * (0.5 - x * (1.0 / 6.0 - x / 24.0)));
+  return -std::expm1(-x) / (dt * mobility);
+}
+
+inline double effective_damping_with_mobility(DamperScheme scheme, double damping, double mobility, double dt) {
+  switch (scheme) {
+    case DamperScheme::kExplicit: return damping;
+    case DamperScheme::kImplicit:
+      if (!(dt > 0.0) || !(mobility > 0.0) || !(damping > 0.0)) return damping;
+      return damping / (1.0 + damping * dt * mobility);
+    case DamperScheme::kExponential: return exponential_coefficient_with_mobility(damping, mobility, dt);
+  }
+  return damping;
+}
+
 // Free-function forms of the three schemes, F = -c_eff u.
 inline constexpr double explicit_damper_force(double damping, double velocity, double reduced_mass,
                                               double dt) {

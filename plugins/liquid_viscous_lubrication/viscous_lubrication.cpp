@@ -5,6 +5,7 @@
 // contacts while a bridge exists. Plumbing only; the physics is in
 // viscous_lubrication_physics.hpp and liquid_common/lubrication.hpp. Bridges are
 // formed and ruptured by liquid.bridges; this plugin only reads their volume.
+#include <algorithm>
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
@@ -19,6 +20,7 @@
 #include "contact_common/effective_properties.hpp"
 #include "granula/granula.hpp"
 #include "liquid_bridges/bridge_state.hpp"
+#include "liquid_bridges/bridged_entries.hpp"
 #include "viscous_lubrication_physics.hpp"
 
 namespace granula::viscous {
@@ -34,15 +36,21 @@ liquid::DamperScheme parse_scheme(const std::string& s) {
 
 constexpr std::uint64_t kNever = std::numeric_limits<std::uint64_t>::max();
 
-// Sum and count of the per-contact magnitudes of one batch; a negative entry
-// marks a contact without a bridge. Serial, so the observable is the same for
-// every thread count.
-void add_magnitudes(const std::vector<double>& magnitudes, double& sum, std::size_t& count) {
-  for (const double m : magnitudes) {
-    if (m < 0.0) continue;
-    sum += m;
+// Sum and count of the per-contact magnitudes of one batch, kept as |F|^2; a
+// negative entry marks a contact without a bridge. Serial, so the observable
+// is the same for every thread count.
+void add_magnitudes(const std::vector<double>& squared_magnitudes, double& sum, std::size_t& count) {
+  for (const double m2 : squared_magnitudes) {
+    if (m2 < 0.0) continue;
+    sum += std::sqrt(m2);
     ++count;
   }
+}
+
+// Entries [begin, end) of part c when n entries are cut into `parts` parts.
+std::size_t part_begin(std::size_t n, int parts, int c) {
+  return n / static_cast<std::size_t>(parts) * static_cast<std::size_t>(c) +
+         std::min(n % static_cast<std::size_t>(parts), static_cast<std::size_t>(c));
 }
 
 }  // namespace
@@ -90,39 +98,44 @@ class ViscousLubricationPlugin final : public Plugin {
     }
   }
 
+  // Each of the `team` threads takes a contiguous part of the batch, lists its
+  // bridged entries (liquid_bridges/bridged_entries.hpp) and evaluates those only.
   void pair_forces(const StepContext& ctx, PairBatch& b) override {
     const ParticleView& p = ctx.particles;
     const double dt = ctx.dt;
     const ViscousParams params = params_;
     const PairHistoryId bridge = pair_bridge_;
     pair_magnitude_.resize(b.size);
+    bridged_.resize(b.size);
     double* magnitude = pair_magnitude_.data();
-    const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(b.size);
+    std::int32_t* bridged = bridged_.data();
     const int team = team_size(ctx.threads, b.size);
 #pragma omp parallel for schedule(static) num_threads(team) if (team > 1)
-    for (std::ptrdiff_t k = 0; k < n; ++k) {
-      // Dry pair (or a wet pair without a bridge): the fast path.
-      if (!(b.history.slot(bridge, b.slot[k])[liquid::BridgeLayout::kVolume] > 0.0)) {
-        magnitude[k] = -1.0;
-        continue;
+    for (int part = 0; part < team; ++part) {
+      const std::size_t begin = part_begin(b.size, team, part), end = part_begin(b.size, team, part + 1);
+      std::fill(magnitude + begin, magnitude + end, -1.0);  // no bridge
+      const std::size_t n = liquid::list_bridged(b.history, bridge, b.slot, begin, end, bridged + begin);
+      for (std::size_t t = 0; t < n; ++t) {
+        const std::size_t k = static_cast<std::size_t>(bridged[begin + t]);
+        const std::int32_t i = b.i[k];
+        const std::int32_t j = b.j[k];
+        const double gap = b.gap[k];
+        const double inv_m_i = 1.0 / p.mass[i], inv_m_j = 1.0 / p.mass[j];
+        ViscousContact s;
+        s.n = b.normal[k];
+        s.gap = gap;
+        s.v_rel = b.v_rel[k];
+        s.r_eff = contact::reduced(p.radius[i], p.radius[j]);  // Eq. 12
+        s.normal_mobility = inv_m_i + inv_m_j;
+        s.c_i = p.radius[i] + 0.5 * gap;
+        s.c_j = p.radius[j] + 0.5 * gap;
+        s.tangential_mobility = tangential_mobility(inv_m_i, 1.0 / p.inertia[i], s.c_i, inv_m_j, 1.0 / p.inertia[j], s.c_j);
+        const ViscousForces f = viscous_force(params, s, dt);
+        b.force[k] += f.force;
+        b.torque_i[k] += f.torque_i;
+        b.torque_j[k] += f.torque_j;
+        magnitude[k] = norm2(f.force);  // its square root only when observed
       }
-      const std::int32_t i = b.i[k];
-      const std::int32_t j = b.j[k];
-      const double gap = b.gap[k];
-      ViscousContact s;
-      s.n = b.normal[k];
-      s.gap = gap;
-      s.v_rel = b.v_rel[k];
-      s.r_eff = contact::reduced(p.radius[i], p.radius[j]);  // Eq. 12
-      s.m_normal = contact::reduced(p.mass[i], p.mass[j]);
-      s.c_i = p.radius[i] + 0.5 * gap;
-      s.c_j = p.radius[j] + 0.5 * gap;
-      s.m_tangential = tangential_mass(p.mass[i], p.inertia[i], s.c_i, p.mass[j], p.inertia[j], s.c_j);
-      const ViscousForces f = viscous_force(params, s, dt);
-      b.force[k] += f.force;
-      b.torque_i[k] += f.torque_i;
-      b.torque_j[k] += f.torque_j;
-      magnitude[k] = norm(f.force);
     }
     pair_step_ = ctx.step;
   }
@@ -133,30 +146,34 @@ class ViscousLubricationPlugin final : public Plugin {
     const ViscousParams params = params_;
     const PairHistoryId bridge = wall_bridge_;
     wall_magnitude_.resize(b.size);
+    bridged_.resize(b.size);
     double* magnitude = wall_magnitude_.data();
-    const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(b.size);
+    std::int32_t* bridged = bridged_.data();
     const int team = team_size(ctx.threads, b.size);
 #pragma omp parallel for schedule(static) num_threads(team) if (team > 1)
-    for (std::ptrdiff_t k = 0; k < n; ++k) {
-      if (!(b.history.slot(bridge, b.slot[k])[liquid::BridgeLayout::kVolume] > 0.0)) {
-        magnitude[k] = -1.0;
-        continue;
+    for (int part = 0; part < team; ++part) {
+      const std::size_t begin = part_begin(b.size, team, part), end = part_begin(b.size, team, part + 1);
+      std::fill(magnitude + begin, magnitude + end, -1.0);
+      const std::size_t n = liquid::list_bridged(b.history, bridge, b.slot, begin, end, bridged + begin);
+      for (std::size_t t = 0; t < n; ++t) {
+        const std::size_t k = static_cast<std::size_t>(bridged[begin + t]);
+        const std::int32_t i = b.particle[k];
+        const double r = p.radius[i];
+        const double gap = b.gap[k];
+        const double inv_m = 1.0 / p.mass[i];
+        ViscousContact s;
+        s.n = b.normal[k];
+        s.gap = gap;
+        s.v_rel = b.v_rel[k];
+        s.r_eff = r;  // a wall is a sphere of infinite radius and mass (Eq. 12)
+        s.normal_mobility = inv_m;
+        s.c_i = r + 0.5 * gap;
+        s.tangential_mobility = wall_tangential_mobility(inv_m, 1.0 / p.inertia[i], s.c_i);
+        const ViscousForces f = viscous_force(params, s, dt);
+        b.force[k] += f.force;
+        b.torque[k] += f.torque_i;
+        magnitude[k] = norm2(f.force);
       }
-      const std::int32_t i = b.particle[k];
-      const double r = p.radius[i];
-      const double gap = b.gap[k];
-      ViscousContact s;
-      s.n = b.normal[k];
-      s.gap = gap;
-      s.v_rel = b.v_rel[k];
-      s.r_eff = r;  // a wall is a sphere of infinite radius and mass (Eq. 12)
-      s.m_normal = p.mass[i];
-      s.c_i = r + 0.5 * gap;
-      s.m_tangential = wall_tangential_mass(p.mass[i], p.inertia[i], s.c_i);
-      const ViscousForces f = viscous_force(params, s, dt);
-      b.force[k] += f.force;
-      b.torque[k] += f.torque_i;
-      magnitude[k] = norm(f.force);
     }
     wall_step_ = ctx.step;
   }
@@ -176,10 +193,11 @@ class ViscousLubricationPlugin final : public Plugin {
   PairHistoryId pair_bridge_;
   PairHistoryId wall_bridge_;
   ObservableId mean_force_;
-  // |F| per batch entry of the last call, -1 without a bridge; the step of that
+  // |F|^2 per batch entry of the last call, -1 without a bridge; the step of that
   // call (the kernel skips a plugin whose batch is empty, leaving these stale).
   std::vector<double> pair_magnitude_;
   std::vector<double> wall_magnitude_;
+  std::vector<std::int32_t> bridged_;  // scratch: the bridged entries of a batch
   std::uint64_t pair_step_ = kNever;
   std::uint64_t wall_step_ = kNever;
 };

@@ -26,8 +26,10 @@ struct ViscousContact {
   double gap = 0.0;         // surface gap h (< 0 in overlap)
   Vec3 v_rel;               // velocity of i's surface relative to j's at the contact point
   double r_eff = 0.0;       // R of Eq. 12 (a wall: the particle radius)
-  double m_normal = 0.0;    // m* = m_i m_j / (m_i + m_j) (a wall: m_i)
-  double m_tangential = 0.0;  // effective mass of the sliding motion, see tangential_mass()
+  // Mobilities (inverse effective masses), which the loops form without a
+  // division from the partners' inverse masses and inertias:
+  double normal_mobility = 0.0;      // 1/m* = 1/m_i + 1/m_j (a wall: 1/m_i)
+  double tangential_mobility = 0.0;  // 1/m_t of the sliding motion, see tangential_mobility()
   double c_i = 0.0;         // lever arms r + gap/2 of the tangential force (as the contact laws)
   double c_j = 0.0;         // a wall: unused
 };
@@ -50,14 +52,23 @@ struct ViscousForces {
 // sliding motion 3.5 times lighter than the normal one. Using m_t in the
 // stable schemes makes v_t decay exactly (exponential) or monotonically
 // (implicit) for a lone bridge, as the normal part does with m*.
+// The loops use its inverse, the mobility, from the inverse masses and
+// inertias (two divisions per particle, none per mass sum).
+inline double tangential_mobility(double inv_m_i, double inv_inertia_i, double c_i, double inv_m_j,
+                                  double inv_inertia_j, double c_j) {
+  return inv_m_i + c_i * c_i * inv_inertia_i + inv_m_j + c_j * c_j * inv_inertia_j;
+}
+
 inline double tangential_mass(double m_i, double inertia_i, double c_i, double m_j, double inertia_j,
                               double c_j) {
-  return 1.0 / (1.0 / m_i + c_i * c_i / inertia_i + 1.0 / m_j + c_j * c_j / inertia_j);
+  return 1.0 / tangential_mobility(1.0 / m_i, 1.0 / inertia_i, c_i, 1.0 / m_j, 1.0 / inertia_j, c_j);
 }
 
 // A wall is a body of infinite mass and inertia: only the particle's terms.
+inline double wall_tangential_mobility(double inv_m, double inv_inertia, double c) { return inv_m + c * c * inv_inertia; }
+
 inline double wall_tangential_mass(double m, double inertia, double c) {
-  return 1.0 / (1.0 / m + c * c / inertia);
+  return 1.0 / wall_tangential_mobility(1.0 / m, 1.0 / inertia, c);
 }
 
 // The smallest gap the coefficients see: h_min = fraction * R.
@@ -66,8 +77,8 @@ inline double min_gap(const ViscousParams& p, double r_eff) { return p.min_gap_f
 // Eqs. 17 and 18 with R and h_min = fraction * R; F = -c_eff,n u_n n - c_eff,t v_t
 // on i, with u_n = v_rel . n (> 0 approaching) and v_t = v_rel - u_n n, so the
 // force opposes i's motion relative to j on approach and on separation alike.
-// c_eff follows the scheme (liquid::effective_damping) with m* for the normal
-// part and m_t for the tangential part.
+// c_eff follows the scheme (liquid::effective_damping_with_mobility) with 1/m*
+// for the normal part and 1/m_t for the tangential part.
 inline ViscousForces viscous_force(const ViscousParams& p, const ViscousContact& s, double dt) {
   const double h_min = min_gap(p, s.r_eff);
   ViscousForces out;
@@ -75,8 +86,8 @@ inline ViscousForces viscous_force(const ViscousParams& p, const ViscousContact&
   out.c_t = liquid::tangential_damping_coefficient(p.viscosity, s.r_eff, s.gap, h_min);
   const double u_n = dot(s.v_rel, s.n);
   const Vec3 v_t = s.v_rel - u_n * s.n;
-  const double ce_n = liquid::effective_damping(p.scheme, out.c_n, s.m_normal, dt);
-  const double ce_t = liquid::effective_damping(p.scheme, out.c_t, s.m_tangential, dt);
+  const double ce_n = liquid::effective_damping_with_mobility(p.scheme, out.c_n, s.normal_mobility, dt);
+  const double ce_t = liquid::effective_damping_with_mobility(p.scheme, out.c_t, s.tangential_mobility, dt);
   const Vec3 f_t = -ce_t * v_t;
   out.force = f_t - (ce_n * u_n) * s.n;
   // F_t acts on i at c_i n from its centre and -F_t on j at -c_j n from its

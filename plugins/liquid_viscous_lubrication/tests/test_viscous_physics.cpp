@@ -40,10 +40,10 @@ gv::ViscousContact pair_contact(double gap, const Vec3& v_rel) {
   s.gap = gap;
   s.v_rel = v_rel;
   s.r_eff = kRi * kRj / (kRi + kRj);  // Eq. 12
-  s.m_normal = kMi * kMj / (kMi + kMj);
+  s.normal_mobility = 1.0 / kMi + 1.0 / kMj;
   s.c_i = kRi + 0.5 * gap;
   s.c_j = kRj + 0.5 * gap;
-  s.m_tangential = gv::tangential_mass(kMi, kIi, s.c_i, kMj, kIj, s.c_j);
+  s.tangential_mobility = 1.0 / gv::tangential_mass(kMi, kIi, s.c_i, kMj, kIj, s.c_j);
   return s;
 }
 
@@ -74,9 +74,9 @@ TEST(ViscousPhysics, ExplicitForceIsEqs17And18) {
   w.gap = 5e-5;
   w.v_rel = {0.1, 0.0, -0.4};  // approaching the floor below at 0.4 m/s
   w.r_eff = kRi;
-  w.m_normal = kMi;
+  w.normal_mobility = 1.0 / kMi;
   w.c_i = kRi + 0.5 * w.gap;
-  w.m_tangential = gv::wall_tangential_mass(kMi, kIi, w.c_i);
+  w.tangential_mobility = 1.0 / gv::wall_tangential_mass(kMi, kIi, w.c_i);
   const Vec3 expected{-2.0 * kPi * eta * kRi * std::log(1.0 + kRi / (2.0 * w.gap)) * 0.1, 0.0,
                       6.0 * kPi * eta * kRi * kRi / w.gap * 0.4};
   EXPECT_LT(rel(gv::viscous_force(p, w, 1e-6).force, expected), 1e-12);
@@ -95,10 +95,10 @@ TEST(ViscousPhysics, StableSchemesAreTheirClosedForms) {
       const double u_n = dot(v, s.n);
       const Vec3 v_t = v - u_n * s.n;
       const auto ref = gv::viscous_force(params(eta, gl::DamperScheme::kExplicit), s, dt);
-      const double xn = ref.c_n * dt / s.m_normal, xt = ref.c_t * dt / s.m_tangential;
+      const double xn = ref.c_n * dt * s.normal_mobility, xt = ref.c_t * dt * s.tangential_mobility;
       if (xt < 1e-3) continue;
-      const Vec3 f_exp = -(s.m_normal * (1.0 - std::exp(-xn)) / dt) * u_n * s.n -
-                         (s.m_tangential * (1.0 - std::exp(-xt)) / dt) * v_t;
+      const Vec3 f_exp = -((1.0 - std::exp(-xn)) / (dt * s.normal_mobility)) * u_n * s.n -
+                         ((1.0 - std::exp(-xt)) / (dt * s.tangential_mobility)) * v_t;
       const Vec3 f_imp = -(ref.c_n / (1.0 + xn)) * u_n * s.n - (ref.c_t / (1.0 + xt)) * v_t;
       EXPECT_LT(rel(gv::viscous_force(params(eta, gl::DamperScheme::kExponential), s, dt).force, f_exp), 1e-12)
           << eta << " " << dt;
@@ -177,7 +177,7 @@ TEST(ViscousPhysics, ExponentialSchemeDecaysTheContactVelocityExactlyForFreeSphe
     const gv::ViscousForces f = gv::viscous_force(params(eta, scheme), s, dt);
     const Vec3 u1 = v_rel(v_i + f.force * (dt / kMi), v_j - f.force * (dt / kMj), w_i + f.torque_i * (dt / kIi),
                           w_j + f.torque_j * (dt / kIj));
-    const double xn = f.c_n * dt / s.m_normal, xt = f.c_t * dt / s.m_tangential;
+    const double xn = f.c_n * dt * s.normal_mobility, xt = f.c_t * dt * s.tangential_mobility;
     ASSERT_GT(xn, 2.0);  // beyond the explicit limit
     const double gn = scheme == gl::DamperScheme::kExponential ? std::exp(-xn) : 1.0 / (1.0 + xn);
     const double gt = scheme == gl::DamperScheme::kExponential ? std::exp(-xt) : 1.0 / (1.0 + xt);

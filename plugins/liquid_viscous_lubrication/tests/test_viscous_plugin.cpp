@@ -168,10 +168,10 @@ TEST_F(ViscousPlugin, PairAndWallBatchesActOnlyWhileABridgeExists) {
     s.gap = gaps[k];
     s.v_rel = v_rel[k];
     s.r_eff = parts.radius[i] * parts.radius[j] / (parts.radius[i] + parts.radius[j]);
-    s.m_normal = parts.mass[i] * parts.mass[j] / (parts.mass[i] + parts.mass[j]);
+    s.normal_mobility = 1.0 / parts.mass[i] + 1.0 / parts.mass[j];
     s.c_i = parts.radius[i] + 0.5 * gaps[k];
     s.c_j = parts.radius[j] + 0.5 * gaps[k];
-    s.m_tangential = gv::tangential_mass(parts.mass[i], parts.inertia[i], s.c_i, parts.mass[j], parts.inertia[j], s.c_j);
+    s.tangential_mobility = 1.0 / gv::tangential_mass(parts.mass[i], parts.inertia[i], s.c_i, parts.mass[j], parts.inertia[j], s.c_j);
     const gv::ViscousForces f = gv::viscous_force(params, s, dt);
     // The same function on the same inputs: round-off of the += only.
     EXPECT_LT(rel(force[k] - preset, f.force), 1e-12) << k;
@@ -209,9 +209,9 @@ TEST_F(ViscousPlugin, PairAndWallBatchesActOnlyWhileABridgeExists) {
   s.gap = wgaps[0];
   s.v_rel = wv[0];
   s.r_eff = parts.radius[2];
-  s.m_normal = parts.mass[2];
+  s.normal_mobility = 1.0 / parts.mass[2];
   s.c_i = parts.radius[2] + 0.5 * wgaps[0];
-  s.m_tangential = gv::wall_tangential_mass(parts.mass[2], parts.inertia[2], s.c_i);
+  s.tangential_mobility = 1.0 / gv::wall_tangential_mass(parts.mass[2], parts.inertia[2], s.c_i);
   const gv::ViscousForces f = gv::viscous_force(params, s, dt);
   EXPECT_LT(rel(wforce[0], f.force), 1e-14);
   EXPECT_LT(rel(wtorque[0], f.torque_i), 1e-14);
