@@ -8,6 +8,9 @@
 //
 // Cost: a batch without any bridge costs one serial pass that reads the bridge
 // volumes and stops at the first bridge it finds; dry scenes pay nothing else.
+// In a wet batch each part first lists its bridged entries without a branch
+// (liquid_bridges/bridged_entries.hpp) and evaluates the law for those only,
+// with gamma and cos(theta) folded in once per call (Law::prepare).
 //
 // Determinism: each loop also returns the sum of |F| over the bridges and their
 // count (for the mean_capillary_force observable). OpenMP's reduction clause
@@ -25,6 +28,7 @@
 #include "granula/parallel.hpp"
 #include "granula/views.hpp"
 #include "liquid_bridges/bridge_state.hpp"
+#include "liquid_bridges/bridged_entries.hpp"
 #include "liquid_capillary_common/capillary_params.hpp"
 
 namespace granula::liquid {
@@ -38,6 +42,13 @@ struct CapillarySums {
 
 // Eq. 12 of the coating paper: R = r_i r_j / (r_i + r_j).
 inline double pair_effective_radius(double r_i, double r_j) { return r_i * r_j / (r_i + r_j); }
+
+// Scratch of the batch loops, kept by the plugin so that the hot path does not
+// allocate once it has grown to the batch and team sizes.
+struct CapillaryScratch {
+  std::vector<CapillarySums> partials;  // by part
+  std::vector<std::int32_t> bridged;    // bridged entries, each part in its own range
+};
 
 namespace detail {
 
@@ -70,52 +81,55 @@ inline CapillarySums add_in_order(const std::vector<CapillarySums>& partials) {
 template <class Law, class Radius>
 CapillarySums add_forces(const CapillaryParams& c, PairHistoryId bridge, int threads, std::size_t n,
                          const std::int32_t* slot, const double* gap, const Vec3* normal, Vec3* force,
-                         const HistoryArrays& history, const Radius& radius, std::vector<CapillarySums>& partials) {
+                         const HistoryArrays& history, const Radius& radius, CapillaryScratch& scratch) {
   if (n == 0 || !any_bridge(history, bridge, slot, n)) return {};
   const int team = team_size(threads, n);
-  partials.assign(static_cast<std::size_t>(team), CapillarySums{});
-  const double gamma = c.surface_tension, theta = c.contact_angle, min_gap = c.min_gap;
+  scratch.partials.assign(static_cast<std::size_t>(team), CapillarySums{});
+  scratch.bridged.resize(n);
+  CapillarySums* partials = scratch.partials.data();
+  std::int32_t* bridged = scratch.bridged.data();
+  const auto law = Law::prepare(c.surface_tension, c.contact_angle);
+  const double min_gap = c.min_gap;
 #pragma omp parallel for schedule(static) num_threads(team) if (team > 1)
   for (int part = 0; part < team; ++part) {
     CapillarySums s;
-    const std::size_t end = chunk_begin(n, team, part + 1);
-    for (std::size_t k = chunk_begin(n, team, part); k < end; ++k) {
-      const double volume = bridge_volume(history, bridge, slot[k]);
-      if (!(volume > 0.0)) continue;  // no bridge on this entry
-      const double f = Law::force(formula_gap(gap[k], min_gap), radius(k), volume, gamma, theta);
+    const std::size_t begin = chunk_begin(n, team, part), end = chunk_begin(n, team, part + 1);
+    const std::size_t count = list_bridged(history, bridge, slot, begin, end, bridged + begin);
+    for (std::size_t t = 0; t < count; ++t) {
+      const auto k = static_cast<std::size_t>(bridged[begin + t]);
+      const double f = law(formula_gap(gap[k], min_gap), radius(k), bridge_volume(history, bridge, slot[k]));
       force[k] += f * normal[k];  // attraction: towards j (or the wall)
       s.force_sum += std::fabs(f);
-      ++s.bridges;
     }
-    partials[static_cast<std::size_t>(part)] = s;
+    s.bridges = count;
+    partials[part] = s;
   }
-  return add_in_order(partials);
+  return add_in_order(scratch.partials);
 }
 
 }  // namespace detail
 
-// Particle pairs: R from Eq. 12. `partials` is scratch kept by the caller so
-// that the hot path does not allocate once it has grown to the team size.
+// Particle pairs: R from Eq. 12.
 template <class Law>
 CapillarySums add_pair_capillary_forces(const CapillaryParams& c, PairHistoryId bridge, const StepContext& ctx,
-                                        PairBatch& b, std::vector<CapillarySums>& partials) {
+                                        PairBatch& b, CapillaryScratch& scratch) {
   const double* r = ctx.particles.radius;
   const std::int32_t* i = b.i;
   const std::int32_t* j = b.j;
   const auto radius = [r, i, j](std::size_t k) { return pair_effective_radius(r[i[k]], r[j[k]]); };
   return detail::add_forces<Law>(c, bridge, ctx.threads, b.size, b.slot, b.gap, b.normal, b.force, b.history, radius,
-                                 partials);
+                                 scratch);
 }
 
 // Particle-wall contacts: the law takes the particle's radius (PHYSICS.md).
 template <class Law>
 CapillarySums add_wall_capillary_forces(const CapillaryParams& c, PairHistoryId bridge, const StepContext& ctx,
-                                        WallBatch& b, std::vector<CapillarySums>& partials) {
+                                        WallBatch& b, CapillaryScratch& scratch) {
   const double* r = ctx.particles.radius;
   const std::int32_t* particle = b.particle;
   const auto radius = [r, particle](std::size_t k) { return r[particle[k]]; };
   return detail::add_forces<Law>(c, bridge, ctx.threads, b.size, b.slot, b.gap, b.normal, b.force, b.history, radius,
-                                 partials);
+                                 scratch);
 }
 
 // The mean capillary force over the bridges of the current step, from the sums

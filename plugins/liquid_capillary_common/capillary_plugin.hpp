@@ -39,7 +39,7 @@ class CapillaryPluginBase : public Plugin {
   double interaction_range() const override { return 0.0; }
 
   void pair_forces(const StepContext& ctx, PairBatch& pairs) override {
-    tally_.record_pairs(ctx.step, add_pair_capillary_forces<PairLaw>(params_, pair_bridge_, ctx, pairs, partials_));
+    tally_.record_pairs(ctx.step, add_pair_capillary_forces<PairLaw>(params_, pair_bridge_, ctx, pairs, scratch_));
   }
 
   void observe(const StepContext& ctx, ObservableSink& sink) override { sink.set(mean_force_, tally_.mean(ctx.step)); }
@@ -47,7 +47,7 @@ class CapillaryPluginBase : public Plugin {
  protected:
   template <class WallLaw>
   void wall_forces_with(const StepContext& ctx, WallBatch& contacts) {
-    tally_.record_walls(ctx.step, add_wall_capillary_forces<WallLaw>(params_, wall_bridge_, ctx, contacts, partials_));
+    tally_.record_walls(ctx.step, add_wall_capillary_forces<WallLaw>(params_, wall_bridge_, ctx, contacts, scratch_));
   }
 
   CapillaryParams params_;
@@ -56,7 +56,7 @@ class CapillaryPluginBase : public Plugin {
   PairHistoryId pair_bridge_, wall_bridge_;
   ObservableId mean_force_;
   CapillaryTally tally_;
-  std::vector<CapillarySums> partials_;  // scratch of the batch loops
+  CapillaryScratch scratch_;  // of the batch loops
 };
 
 }  // namespace granula::liquid

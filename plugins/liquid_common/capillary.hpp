@@ -152,14 +152,51 @@ inline double rabinovich_force(double gap, double effective_radius, double bridg
          prefactor * std::sin(alpha) * std::sin(contact_angle + alpha);
 }
 
+// The Israelachvili-type forms with their constants folded, for batch loops:
+//   F = K R / (1 + h (h + sqrt(h^2 + a)) / a),  a = c V_b / R,
+// with K = 4 pi gamma cos(theta) (pair, sphere-plate) or 8 pi gamma cos(theta)
+// (paper wall) and c = 2/pi (Eqs. 10, 11) or 1/pi (sphere-plate). Since R a = c V_b,
+//   F = K c V_b / (a + h (h + sqrt(h^2 + a))):
+// the same value up to rounding, without the cosine and with two divisions
+// instead of four. At h = 0 it is K c V_b / a = K R.
+struct IsraelachviliForm {
+  double volume_factor = 0.0;  // K c, N/m
+  double a_per_volume = 0.0;   // c (dimensionless)
+  double operator()(double gap, double radius, double bridge_volume) const {
+    if (!(bridge_volume > 0.0) || !(radius > 0.0)) return 0.0;
+    const double h = capillary_gap(gap);
+    const double a = a_per_volume * bridge_volume / radius;
+    return volume_factor * bridge_volume / (a + h * (h + std::sqrt(h * h + a)));
+  }
+};
+
+// Willett's closed form with 2 pi R_W gamma cos(theta) = 4 pi gamma cos(theta) R folded.
+struct WillettForm {
+  double force_per_radius = 0.0;  // 4 pi gamma cos(theta)
+  double operator()(double gap, double effective_radius, double bridge_volume) const {
+    if (!(bridge_volume > 0.0) || !(effective_radius > 0.0)) return 0.0;
+    const double r_w = 2.0 * effective_radius;
+    const double s_plus = 0.5 * capillary_gap(gap) * std::sqrt(r_w / bridge_volume);
+    return force_per_radius * effective_radius / (1.0 + 2.1 * s_plus + 10.0 * s_plus * s_plus);
+  }
+};
+
 // The laws as types, so that a plugin can template its batch loop on the law:
-//   template <class Law> void loop(...) { f = Law::force(gap, R, V, gamma, theta); }
-// Every force() has the signature and conventions documented at the top.
+//   template <class Law> void loop(...) {
+//     const auto law = Law::prepare(gamma, theta);    // once per batch
+//     f = law(gap, R, V);                              // per bridge
+//   }
+// Every force() has the signature and conventions documented at the top;
+// prepare() returns the same law with gamma and theta folded in (equal up to
+// rounding), which the batch loops use.
 struct IsraelachviliPair {
   static double force(double gap, double effective_radius, double bridge_volume,
                       double surface_tension, double contact_angle) {
     return israelachvili_pair_force(gap, effective_radius, bridge_volume, surface_tension,
                                     contact_angle);
+  }
+  static IsraelachviliForm prepare(double surface_tension, double contact_angle) {
+    return {8.0 * surface_tension * std::cos(contact_angle), 2.0 / std::numbers::pi};
   }
 };
 
@@ -169,6 +206,9 @@ struct IsraelachviliWallPaper {  // effective_radius = particle radius
     return israelachvili_wall_force_paper(gap, effective_radius, bridge_volume, surface_tension,
                                           contact_angle);
   }
+  static IsraelachviliForm prepare(double surface_tension, double contact_angle) {
+    return {16.0 * surface_tension * std::cos(contact_angle), 2.0 / std::numbers::pi};
+  }
 };
 
 struct SpherePlateWall {  // effective_radius = particle radius
@@ -177,12 +217,18 @@ struct SpherePlateWall {  // effective_radius = particle radius
     return sphere_plate_wall_force(gap, effective_radius, bridge_volume, surface_tension,
                                    contact_angle);
   }
+  static IsraelachviliForm prepare(double surface_tension, double contact_angle) {
+    return {4.0 * surface_tension * std::cos(contact_angle), 1.0 / std::numbers::pi};
+  }
 };
 
 struct Willett2000 {  // pairs and walls (wall: effective_radius = particle radius)
   static double force(double gap, double effective_radius, double bridge_volume,
                       double surface_tension, double contact_angle) {
     return willett_force(gap, effective_radius, bridge_volume, surface_tension, contact_angle);
+  }
+  static WillettForm prepare(double surface_tension, double contact_angle) {
+    return {4.0 * std::numbers::pi * surface_tension * std::cos(contact_angle)};
   }
 };
 
@@ -195,6 +241,14 @@ struct Rabinovich2005 {
                       double surface_tension, double contact_angle) {
     return rabinovich_force(gap, effective_radius, bridge_volume, surface_tension, contact_angle);
   }
+  // Not folded (no plugin loops over it yet): the law with its two constants.
+  struct Bound {
+    double surface_tension, contact_angle;
+    double operator()(double gap, double effective_radius, double bridge_volume) const {
+      return rabinovich_force(gap, effective_radius, bridge_volume, surface_tension, contact_angle);
+    }
+  };
+  static Bound prepare(double surface_tension, double contact_angle) { return {surface_tension, contact_angle}; }
 };
 
 }  // namespace granula::liquid

@@ -130,6 +130,32 @@ TEST(Capillary, SpherePlateOptionIsTheIsraelachviliSpherePlateForm) {
   }
 }
 
+// The batch loops evaluate Law::prepare(gamma, theta)(h, R, V), the law with
+// its constants folded in: the same values up to the rounding of a few
+// operations, contact and overlap included.
+template <class Law>
+static void expect_prepared_matches(const char* name) {
+  for (const auto& c : cases()) {
+    const double R = effective_radius(c);
+    const auto law = Law::prepare(c.gamma, c.theta);
+    std::vector<double> gaps = gap_sweep(c, true);
+    gaps.push_back(-1e-6);
+    for (const double h : gaps)
+      EXPECT_NEAR(law(h, R, c.volume) / Law::force(h, R, c.volume, c.gamma, c.theta), 1.0, 1e-14)
+          << name << " " << c.name << " h=" << h;
+    EXPECT_EQ(law(1e-6, R, 0.0), 0.0);
+    EXPECT_EQ(law(1e-6, 0.0, c.volume), 0.0);
+  }
+}
+
+TEST(Capillary, PreparedLawsAreTheLaws) {
+  expect_prepared_matches<gl::IsraelachviliPair>("pair");
+  expect_prepared_matches<gl::IsraelachviliWallPaper>("paper wall");
+  expect_prepared_matches<gl::SpherePlateWall>("sphere-plate");
+  expect_prepared_matches<gl::Willett2000>("Willett");
+  expect_prepared_matches<gl::Rabinovich2005>("Rabinovich");
+}
+
 TEST(Capillary, ContactLimits) {
   // h = 0 and any overlap (gap < 0, clamped to 0) give the contact values:
   // pair 4 pi R gamma cos, paper wall 8 pi r gamma cos, sphere-plate
