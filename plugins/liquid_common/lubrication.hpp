@@ -45,12 +45,18 @@ inline constexpr double normal_damping_coefficient(double viscosity, double effe
 // sliding parallel to a plane, Goldman, Cox & Brenner (1967), Chem. Eng. Sci.
 // 22, 637, give the asymptote F = 6 pi eta r u (8/15) ln(r/h) = (16/5) pi eta
 // r u ln(r/h): 1.6 times the paper's 2 pi eta r u ln(r/(2h)) at small gaps.
-// log1p keeps the coefficient accurate when R/(2h) is small.
+// log1p keeps the coefficient accurate when R/(2h) is small (log1p_large below).
+// ln(1 + z) for z >= 0: log1p where z is small; for z >= 2 (h <= R/4, nearly
+// every bridge) 1 + z rounds by at most 2^-53 relative, an absolute error of
+// 2^-53 in a logarithm >= ln 3 > 1, so log(1 + z) is as accurate as log1p (a
+// few ulp) and costs about half as much in glibc.
+inline double log1p_large(double z) { return z >= 2.0 ? std::log(1.0 + z) : std::log1p(z); }
+
 inline double tangential_damping_coefficient(double viscosity, double effective_radius, double gap,
                                              double min_gap) {
   const double h = lubrication_gap(gap, min_gap);
   return 2.0 * std::numbers::pi * viscosity * effective_radius *
-         std::log1p(effective_radius / (2.0 * h));
+         log1p_large(effective_radius / (2.0 * h));
 }
 
 // --- Integrating a damper over one step -------------------------------------
