@@ -45,12 +45,18 @@ inline constexpr double normal_damping_coefficient(double viscosity, double effe
 // sliding parallel to a plane, Goldman, Cox & Brenner (1967), Chem. Eng. Sci.
 // 22, 637, give the asymptote F = 6 pi eta r u (8/15) ln(r/h) = (16/5) pi eta
 // r u ln(r/h): 1.6 times the paper's 2 pi eta r u ln(r/(2h)) at small gaps.
-// log1p keeps the coefficient accurate when R/(2h) is small.
+// log1p keeps the coefficient accurate when R/(2h) is small (log1p_large below).
+// ln(1 + z) for z >= 0: log1p where z is small; for z >= 2 (h <= R/4, nearly
+// every bridge) 1 + z rounds by at most 2^-53 relative, an absolute error of
+// 2^-53 in a logarithm >= ln 3 > 1, so log(1 + z) is as accurate as log1p (a
+// few ulp) and costs about half as much in glibc.
+inline double log1p_large(double z) { return z >= 2.0 ? std::log(1.0 + z) : std::log1p(z); }
+
 inline double tangential_damping_coefficient(double viscosity, double effective_radius, double gap,
                                              double min_gap) {
   const double h = lubrication_gap(gap, min_gap);
   return 2.0 * std::numbers::pi * viscosity * effective_radius *
-         std::log1p(effective_radius / (2.0 * h));
+         log1p_large(effective_radius / (2.0 * h));
 }
 
 // --- Integrating a damper over one step -------------------------------------
@@ -138,6 +144,32 @@ inline double effective_damping(DamperScheme scheme, double damping, double redu
     case DamperScheme::kImplicit: return ImplicitDamper::effective_coefficient(damping, reduced_mass, dt);
     case DamperScheme::kExponential:
       return ExponentialDamper::effective_coefficient(damping, reduced_mass, dt);
+  }
+  return damping;
+}
+
+// The same schemes written with the mobility 1/m* instead of m*, as a batch
+// loop has it without a division: 1/m_i + 1/m_j for a pair (and the rotational
+// terms for the tangential motion, viscous_lubrication_physics.hpp). Then
+// x = c dt / m* = c dt mobility, and the exponential coefficient
+// m* (1 - exp(-x)) / dt is -expm1(-x) / (dt mobility). Equal to the forms
+// above up to rounding; mobility 0 (m* = +inf) gives c, like m* = +inf there.
+inline double exponential_coefficient_with_mobility(double damping, double mobility, double dt) {
+  if (!(dt > 0.0) || !(mobility > 0.0) || !(damping > 0.0)) return damping;
+  const double x = damping * dt * mobility;
+  if (!(x > 0.0)) return damping;  // underflow: the dt -> 0 limit
+  // The series of ExponentialDamper: the common case, no library call.
+  if (x < 1e-4) return damping * (1.0 - x * (0.5 - x * (1.0 / 6.0 - x / 24.0)));
+  return -std::expm1(-x) / (dt * mobility);
+}
+
+inline double effective_damping_with_mobility(DamperScheme scheme, double damping, double mobility, double dt) {
+  switch (scheme) {
+    case DamperScheme::kExplicit: return damping;
+    case DamperScheme::kImplicit:
+      if (!(dt > 0.0) || !(mobility > 0.0) || !(damping > 0.0)) return damping;
+      return damping / (1.0 + damping * dt * mobility);
+    case DamperScheme::kExponential: return exponential_coefficient_with_mobility(damping, mobility, dt);
   }
   return damping;
 }
