@@ -112,7 +112,9 @@ def run_granula(scene, variant, threads, work):
     n = float(last["n_particles"])
     return {"rate": s["particle_steps_per_s"] / 1e6, "rss": peak_rss_mib(usage), "n": int(n),
             "ke": float(last["kinetic_energy"]), "cpp": 2.0 * float(last["n_contacts"]) / n,
-            "rebuilds": s["neighbor_rebuilds"], "wall_rebuilds": s["wall_candidate_rebuilds"]}
+            "rebuilds": s["neighbor_rebuilds"], "wall_rebuilds": s["wall_candidate_rebuilds"],
+            # liquid bridges per particle at the end (wet variants), beside contacts
+            "bpp": float(last["n_bridges"]) / n if "n_bridges" in last else 0.0}
 
 
 def run_liggghts(scene, ranks, work):
@@ -188,6 +190,7 @@ def main():
                           f"{r['rss']:.0f} MiB, KE {r['ke']:.6g} J, contacts/particle {r['cpp']:.3f} "
                           f"({time.time() - t0:.0f} s)", flush=True)
             ref = statistics.median(s["rate"] for s in samples["liggghts"])
+            dry = statistics.median(s["rate"] for s in samples["peer"]) if samples.get("peer") else None
             peer_end = samples["liggghts"][-1]
             for code, ss in samples.items():
                 med = statistics.median(s["rate"] for s in ss)
@@ -200,6 +203,9 @@ def main():
                              "peak_rss_MiB": round(max(s["rss"] for s in ss), 1),
                              "n_end": ss[-1]["n"], "ke_end_J": ss[-1]["ke"], "contacts_per_particle": round(ss[-1]["cpp"], 3),
                              "neighbor_rebuilds": ss[-1].get("rebuilds", ""), "wall_rebuilds": ss[-1].get("wall_rebuilds", ""),
+                             "bridges_per_particle": round(ss[-1].get("bpp", 0.0), 3),
+                             # cost per particle-step relative to the dry peer-physics run (liquid variants)
+                             "cost_vs_dry": round(dry / med, 3) if dry and code in ("liquid_idle", "wet") else "",
                              "same_physics": same})
     stamp = time.strftime("%Y-%m-%d")
     csv_path = os.path.join(RESULTS, f"{args.tag}.csv")
@@ -208,11 +214,12 @@ def main():
         w.writeheader()
         w.writerows(rows)
     md = [f"# granula vs LIGGGHTS 3.8.0 ({stamp}, {args.repeats} interleaved repeats, medians)", "",
-          "| scene | threads/ranks | code | M particle-steps/s (median) | best | ratio vs LIGGGHTS | peak RSS MiB | particles at end | KE at end (J) | contacts/particle | rebuilds (list / wall) | same physics |",
-          "|---|---|---|---|---|---|---|---|---|---|---|---|"]
+          "| scene | threads/ranks | code | M particle-steps/s (median) | best | ratio vs LIGGGHTS | peak RSS MiB | particles at end | KE at end (J) | contacts/particle | bridges/particle | cost vs dry | rebuilds (list / wall) | same physics |",
+          "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
     for r in rows:
         md.append(f"| {r['scene']} | {r['threads']} | {r['code']} | {r['median_Mps']} | {r['best_Mps']} | {r['ratio_vs_liggghts']} | "
                   f"{r['peak_rss_MiB']} | {r['n_end']} | {r['ke_end_J']:.6g} | {r['contacts_per_particle']} | "
+                  f"{r['bridges_per_particle'] or ''} | {r['cost_vs_dry']} | "
                   f"{r['neighbor_rebuilds']} / {r['wall_rebuilds']} | {r['same_physics']} |")
     open(os.path.join(RESULTS, f"{args.tag}.md"), "w").write("\n".join(md) + "\n")
     print("\n".join(md))
