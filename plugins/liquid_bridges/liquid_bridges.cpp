@@ -106,12 +106,12 @@ class LiquidBridges final : public Plugin {
     const LifecycleResult r = lifecycle_.step(pairs, pair_bridge_, walls, wall_bridge_, a);
     // Bridges present at the end of the last step but missing from the batches
     // now were dropped by the kernel (a partner left the domain, or the pair
-    // jumped beyond the range in one step): their liquid is gone. Account it.
+    // jumped beyond the held range in one step): their liquid is gone. Account it.
     if (r.bridges_seen < bridges_) {
       lost_ += std::max(0.0, bridge_volume_ - r.volume_seen);
       if (!warned_lost_) {
         log_.warn("liquid bridges vanished without rupture (a partner left the domain, or a pair moved beyond the "
-                 "interaction range within one step); their liquid is counted in liquid_lost");
+                 "held range within one step); their liquid is counted in liquid_lost");
         warned_lost_ = true;
       }
     }
