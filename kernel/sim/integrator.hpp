@@ -11,6 +11,25 @@
 
 namespace granula::kernel {
 
+// A kick is a few loads and stores per particle: worth a thread only in bulk.
+inline int kick_team(int threads, std::size_t n) { return team_size(threads, n, 4 * kMinItemsPerThread); }
+
+// Zeroes forces and torques with the kicks' partition, so that each thread's
+// particles stay in its own cache from the zeroing through the scatter to the
+// next kick (a serial memset would leave the other threads' lines dirty in
+// this core's cache).
+inline void zero_forces(ParticleStore& store, int threads) {
+  const std::size_t n = store.size();
+  Vec3* f = store.force.data();
+  Vec3* t = store.torque.data();
+  const int team = kick_team(threads, n);
+#pragma omp parallel for schedule(static) num_threads(team) if (team > 1)
+  for (std::size_t i = 0; i < n; ++i) {
+    f[i] = Vec3{};
+    t[i] = Vec3{};
+  }
+}
+
 inline void half_kick(ParticleStore& store, double dt, bool drift, int threads) {
   const std::size_t n = store.size();
   const double h = 0.5 * dt;
@@ -23,8 +42,7 @@ inline void half_kick(ParticleStore& store, double dt, bool drift, int threads) 
   // a division per particle and half step would cost as much as the rest.
   const double* inv_m = store.inv_mass.data();
   const double* inv_i = store.inv_inertia.data();
-  // A kick is a few loads and stores per particle: worth a thread only in bulk.
-  const int team = team_size(threads, n, 4 * kMinItemsPerThread);
+  const int team = kick_team(threads, n);
   if (drift) {
 #pragma omp parallel for schedule(static) num_threads(team) if (team > 1)
     for (std::size_t i = 0; i < n; ++i) {

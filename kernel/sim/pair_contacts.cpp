@@ -177,9 +177,18 @@ void PairContacts::build(NeighborList& list, const ParticleView& p, double range
 
 PairBatch PairContacts::batch(NeighborList& list) {
   const std::size_t m = size();
-  std::memset(static_cast<void*>(f_.data()), 0, m * sizeof(Vec3));
-  std::memset(static_cast<void*>(ti_.data()), 0, m * sizeof(Vec3));
-  std::memset(static_cast<void*>(tj_.data()), 0, m * sizeof(Vec3));
+  // Each thread zeroes the outputs of the pairs it built: the force plugins'
+  // loops split the batch about the same way, so the lines each thread writes
+  // next are already in its own cache, not dirty in another core's.
+  const int threads = static_cast<int>(threads_.size());
+#pragma omp parallel num_threads(threads) if (threads > 1)
+  {
+    const auto t = static_cast<std::size_t>(omp_get_thread_num());
+    const std::size_t begin = pair_begin_[t], count = pair_begin_[t + 1] - begin;
+    std::memset(static_cast<void*>(f_.data() + begin), 0, count * sizeof(Vec3));
+    std::memset(static_cast<void*>(ti_.data() + begin), 0, count * sizeof(Vec3));
+    std::memset(static_cast<void*>(tj_.data() + begin), 0, count * sizeof(Vec3));
+  }
   PairBatch b;
   b.size = m;
   if (m > 0) {

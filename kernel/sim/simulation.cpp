@@ -220,8 +220,7 @@ void Simulation::compute_forces(const Ranges& ranges) {
   const std::size_t n = store_.size();
   Vec3* f = store_.force.data();
   Vec3* t = store_.torque.data();
-  std::memset(static_cast<void*>(f), 0, n * sizeof(Vec3));
-  std::memset(static_cast<void*>(t), 0, n * sizeof(Vec3));
+  zero_forces(store_, settings_.threads);
   const bool sample = settings_.sample_every > 0 && step_ % settings_.sample_every == 0;
   StepContext ctx = step_context(sample);
 
