@@ -26,8 +26,7 @@ void log_contact(double* rec, bool overlapping, double time, std::uint64_t id_i,
 
 PairContacts::Holds PairContacts::holds_of(const HistoryArrays& arrays) const {
   Holds h;
-  for (const PairHistoryId& f : hold_fields_) {
-    if (h.count == Holds::kMax) break;
+  for (const PairHistoryId& f : hold_fields_) {  // at most kMax (set_hold_fields)
     h.first[h.count] = arrays.data[f.index];
     h.width[h.count] = f.width;
     ++h.count;

@@ -5,6 +5,8 @@
 // velocity at the contact point) and shared by every pair-force plugin; and the
 // deterministic scatter of the plugins' per-pair forces onto the particles.
 #include <cstdint>
+#include <stdexcept>
+#include <string>
 #include <vector>
 
 #include "granula/views.hpp"
@@ -21,7 +23,12 @@ class PairContacts {
 
   // Pairs whose first value of one of these fields is non-zero stay in the
   // batch whatever their gap (Declarations::hold_pairs).
-  void set_hold_fields(std::vector<PairHistoryId> fields) { hold_fields_ = std::move(fields); }
+  void set_hold_fields(std::vector<PairHistoryId> fields) {
+    if (fields.size() > static_cast<std::size_t>(Holds::kMax))
+      throw std::invalid_argument("the plugins hold pairs by " + std::to_string(fields.size()) +
+                                  " history fields; the kernel supports at most " + std::to_string(Holds::kMax));
+    hold_fields_ = std::move(fields);
+  }
 
   // Builds the batch from the list: pairs with gap < range, and held pairs.
   // Pairs entering it get a history slot, pairs leaving it give theirs back
