@@ -48,6 +48,15 @@ std::set<std::pair<int, int>> listed(const NeighborList& list) {
   return pairs;
 }
 
+// Gives every listed pair a slot and tags it with 1000 i + j + 1.
+void tag_every_pair(NeighborList& list, granula::PairHistoryId tag) {
+  for (std::size_t k = 0; k < list.size(); ++k) list.ensure_slot(k);
+  auto arrays = list.history().arrays();  // valid once the slots are handed out
+  for (std::size_t i = 0; i < list.rows(); ++i)
+    for (int k = list.offsets()[i]; k < list.offsets()[i + 1]; ++k)
+      arrays.slot(tag, list.slots()[k])[0] = static_cast<double>(i * 1000 + list.neighbors()[k]) + 1.0;
+}
+
 }  // namespace
 
 TEST(NeighborList, MatchesBruteForceForAnyThreadCount) {
@@ -181,11 +190,8 @@ TEST(NeighborList, DeletedParticlesDropTheirPairs) {
   list.configure({0, 0, 0}, {0.008, 0.008, 0.008}, 5e-4);
   auto tag = list.history().add_field("tag", 1, false);
   list.build(c.x.data(), c.r.data(), c.x.size(), 0.0, 1);
-  for (std::size_t k = 0; k < list.size(); ++k) list.ensure_slot(k);
+  tag_every_pair(list, tag);
   auto arrays = list.history().arrays();
-  for (std::size_t i = 0; i < list.rows(); ++i)
-    for (int k = list.offsets()[i]; k < list.offsets()[i + 1]; ++k)
-      arrays.slot(tag, list.slots()[k])[0] = static_cast<double>(i * 1000 + list.neighbors()[k]) + 1.0;
   std::size_t pairs_kept = 0;
   // Delete every third particle and compact.
   std::vector<std::int32_t> old_to_new(c.x.size(), -1);
@@ -222,11 +228,8 @@ TEST(NeighborList, TwoRemapsBeforeARebuildCompose) {
   list.configure({0, 0, 0}, {0.008, 0.008, 0.008}, 5e-4);
   auto tag = list.history().add_field("tag", 1, false);
   list.build(c.x.data(), c.r.data(), c.x.size(), 0.0, 1);
-  for (std::size_t k = 0; k < list.size(); ++k) list.ensure_slot(k);
+  tag_every_pair(list, tag);
   auto arrays = list.history().arrays();
-  for (std::size_t i = 0; i < list.rows(); ++i)
-    for (int k = list.offsets()[i]; k < list.offsets()[i + 1]; ++k)
-      arrays.slot(tag, list.slots()[k])[0] = static_cast<double>(i * 1000 + list.neighbors()[k]) + 1.0;
   // First: drop particle 0 (everyone moves down one). Then: reverse the order.
   const int n = static_cast<int>(c.x.size());
   std::vector<std::int32_t> drop(c.x.size());
