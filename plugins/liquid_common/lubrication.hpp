@@ -89,6 +89,42 @@ inline constexpr double explicit_stability_limit(double damping, double reduced_
 
 enum class DamperScheme { kExplicit, kImplicit, kExponential };
 
+// Each scheme is written once, with the mobility 1/m* (1/m_i + 1/m_j for a
+// pair, plus the rotational terms for the tangential motion,
+// viscous_lubrication_physics.hpp), which a batch loop forms without a
+// division; x = c dt / m* = c dt mobility. Mobility 0 is m* = +inf.
+inline constexpr double implicit_coefficient_with_mobility(double damping, double mobility, double dt) {
+  if (!(dt > 0.0) || !(mobility > 0.0) || !(damping > 0.0)) return damping;
+  return damping / (1.0 + damping * dt * mobility);
+}
+
+// m* (1 - exp(-x)) / dt = -expm1(-x) / (dt mobility), accurate for small x.
+inline double exponential_coefficient_with_mobility(double damping, double mobility, double dt) {
+  if (!(dt > 0.0) || !(mobility > 0.0) || !(damping > 0.0)) return damping;
+  const double x = damping * dt * mobility;
+  if (!(x > 0.0)) return damping;  // underflow: the dt -> 0 limit
+  // Small x, the case of nearly every bridge not at its minimum gap: the
+  // series m* (1 - e^-x) / dt = c (1 - x/2 + x^2/6 - x^3/24 + ...), whose
+  // first omitted term is below x^4/120 < 1e-18 relative for x < 1e-4,
+  // costs no library call.
+  if (x < 1e-4) return damping * (1.0 - x * (0.5 - x * (1.0 / 6.0 - x / 24.0)));
+  // x = +inf (c = inf) gives m*/dt: the whole relative momentum in one step.
+  return -std::expm1(-x) / (dt * mobility);
+}
+
+inline double effective_damping_with_mobility(DamperScheme scheme, double damping, double mobility, double dt) {
+  switch (scheme) {
+    case DamperScheme::kExplicit: return damping;
+    case DamperScheme::kImplicit: return implicit_coefficient_with_mobility(damping, mobility, dt);
+    case DamperScheme::kExponential: return exponential_coefficient_with_mobility(damping, mobility, dt);
+  }
+  return damping;
+}
+
+// The same schemes with the reduced mass m*, as the derivations above have
+// them. A non-positive (or NaN) m* maps to mobility 0, so it falls back to c.
+inline constexpr double mobility_of(double reduced_mass) { return reduced_mass > 0.0 ? 1.0 / reduced_mass : 0.0; }
+
 struct ExplicitDamper {
   static constexpr double effective_coefficient(double damping, double /*reduced_mass*/,
                                                 double /*dt*/) {
@@ -104,8 +140,7 @@ struct ExplicitDamper {
 
 struct ImplicitDamper {
   static constexpr double effective_coefficient(double damping, double reduced_mass, double dt) {
-    if (!(dt > 0.0) || !(reduced_mass > 0.0) || !(damping > 0.0)) return damping;
-    return damping / (1.0 + damping * dt / reduced_mass);
+    return implicit_coefficient_with_mobility(damping, mobility_of(reduced_mass), dt);
   }
   static constexpr double force(double damping, double velocity, double reduced_mass, double dt) {
     return -effective_coefficient(damping, reduced_mass, dt) * velocity;
@@ -116,18 +151,8 @@ struct ImplicitDamper {
 };
 
 struct ExponentialDamper {
-  // m* (1 - exp(-x)) / dt with 1 - exp(-x) = -expm1(-x), accurate for small x.
   static double effective_coefficient(double damping, double reduced_mass, double dt) {
-    if (!(dt > 0.0) || !(reduced_mass > 0.0) || !(damping > 0.0)) return damping;
-    const double x = damping * dt / reduced_mass;
-    if (!(x > 0.0)) return damping;  // m* = +inf or underflow: the dt -> 0 limit
-    // Small x, the case of nearly every bridge not at its minimum gap: the
-    // series m* (1 - e^-x) / dt = c (1 - x/2 + x^2/6 - x^3/24 + ...), whose
-    // first omitted term is below x^4/120 < 1e-18 relative for x < 1e-4,
-    // costs no library call.
-    if (x < 1e-4) return damping * (1.0 - x * (0.5 - x * (1.0 / 6.0 - x / 24.0)));
-    // x = +inf (c = inf) gives m*/dt: the whole relative momentum in one step.
-    return -reduced_mass * std::expm1(-x) / dt;
+    return exponential_coefficient_with_mobility(damping, mobility_of(reduced_mass), dt);
   }
   static double force(double damping, double velocity, double reduced_mass, double dt) {
     return -effective_coefficient(damping, reduced_mass, dt) * velocity;
@@ -139,39 +164,7 @@ struct ExponentialDamper {
 
 // Run-time choice of scheme (for a plugin that reads it from its config).
 inline double effective_damping(DamperScheme scheme, double damping, double reduced_mass, double dt) {
-  switch (scheme) {
-    case DamperScheme::kExplicit: return ExplicitDamper::effective_coefficient(damping, reduced_mass, dt);
-    case DamperScheme::kImplicit: return ImplicitDamper::effective_coefficient(damping, reduced_mass, dt);
-    case DamperScheme::kExponential:
-      return ExponentialDamper::effective_coefficient(damping, reduced_mass, dt);
-  }
-  return damping;
-}
-
-// The same schemes written with the mobility 1/m* instead of m*, as a batch
-// loop has it without a division: 1/m_i + 1/m_j for a pair (and the rotational
-// terms for the tangential motion, viscous_lubrication_physics.hpp). Then
-// x = c dt / m* = c dt mobility, and the exponential coefficient
-// m* (1 - exp(-x)) / dt is -expm1(-x) / (dt mobility). Equal to the forms
-// above up to rounding; mobility 0 (m* = +inf) gives c, like m* = +inf there.
-inline double exponential_coefficient_with_mobility(double damping, double mobility, double dt) {
-  if (!(dt > 0.0) || !(mobility > 0.0) || !(damping > 0.0)) return damping;
-  const double x = damping * dt * mobility;
-  if (!(x > 0.0)) return damping;  // underflow: the dt -> 0 limit
-  // The series of ExponentialDamper: the common case, no library call.
-  if (x < 1e-4) return damping * (1.0 - x * (0.5 - x * (1.0 / 6.0 - x / 24.0)));
-  return -std::expm1(-x) / (dt * mobility);
-}
-
-inline double effective_damping_with_mobility(DamperScheme scheme, double damping, double mobility, double dt) {
-  switch (scheme) {
-    case DamperScheme::kExplicit: return damping;
-    case DamperScheme::kImplicit:
-      if (!(dt > 0.0) || !(mobility > 0.0) || !(damping > 0.0)) return damping;
-      return damping / (1.0 + damping * dt * mobility);
-    case DamperScheme::kExponential: return exponential_coefficient_with_mobility(damping, mobility, dt);
-  }
-  return damping;
+  return effective_damping_with_mobility(scheme, damping, mobility_of(reduced_mass), dt);
 }
 
 // Free-function forms of the three schemes, F = -c_eff u.
