@@ -191,7 +191,6 @@ TEST(NeighborList, DeletedParticlesDropTheirPairs) {
   auto tag = list.history().add_field("tag", 1, false);
   list.build(c.x.data(), c.r.data(), c.x.size(), 0.0, 1);
   tag_every_pair(list, tag);
-  auto arrays = list.history().arrays();
   std::size_t pairs_kept = 0;
   // Delete every third particle and compact.
   std::vector<std::int32_t> old_to_new(c.x.size(), -1);
@@ -211,7 +210,7 @@ TEST(NeighborList, DeletedParticlesDropTheirPairs) {
   // The pairs of deleted particles gave their slots up with them.
   EXPECT_EQ(list.history().live(), pairs_kept);
   list.build(kept.x.data(), kept.r.data(), kept.x.size(), 0.0, 1);
-  arrays = list.history().arrays();
+  auto arrays = list.history().arrays();
   for (std::size_t i = 0; i < list.rows(); ++i)
     for (int k = list.offsets()[i]; k < list.offsets()[i + 1]; ++k) {
       const int oi = original[i], oj = original[list.neighbors()[k]];
@@ -229,7 +228,6 @@ TEST(NeighborList, TwoRemapsBeforeARebuildCompose) {
   auto tag = list.history().add_field("tag", 1, false);
   list.build(c.x.data(), c.r.data(), c.x.size(), 0.0, 1);
   tag_every_pair(list, tag);
-  auto arrays = list.history().arrays();
   // First: drop particle 0 (everyone moves down one). Then: reverse the order.
   const int n = static_cast<int>(c.x.size());
   std::vector<std::int32_t> drop(c.x.size());
@@ -246,7 +244,7 @@ TEST(NeighborList, TwoRemapsBeforeARebuildCompose) {
     now.r.push_back(c.r[original[m]]);
   }
   list.build(now.x.data(), now.r.data(), now.x.size(), 0.0, 1);
-  arrays = list.history().arrays();
+  auto arrays = list.history().arrays();
   std::size_t checked = 0;
   for (std::size_t i = 0; i < list.rows(); ++i)
     for (int k = list.offsets()[i]; k < list.offsets()[i + 1]; ++k) {
