@@ -95,6 +95,24 @@ std::vector<ConfigProblem> check_scene_consistency(const json& doc) {
   check_references(doc, "species", "material", "material", "materials", materials, problems);
   check_references(doc, "walls", "material", "material", "materials", materials, problems);
   check_references(doc, "particles", "species", "species", "species", species, problems);
+  // A plugin names a liquid by a string param "liquid" (a convention of the
+  // SDK, like "material" in species and walls).
+  const auto liquids = unique_names(doc, "liquids", "liquid", problems);
+  if (const json* pipeline = array_at(doc, "pipeline")) {
+    for (std::size_t i = 0; i < pipeline->size(); ++i) {
+      const json& e = (*pipeline)[i];
+      if (!e.is_object() || !e.contains("params") || !e["params"].is_object()) continue;
+      const json& params = e["params"];
+      if (!params.contains("liquid") || !params["liquid"].is_string()) continue;
+      const std::string ref = params["liquid"].get<std::string>();
+      if (std::find(liquids.begin(), liquids.end(), ref) != liquids.end()) continue;
+      std::string text = "unknown liquid \"" + ref + "\"";
+      if (const auto hint = did_you_mean(suggest(ref, liquids)); !hint.empty()) text += "; " + hint;
+      else if (liquids.empty()) text += "; /liquids defines none";
+      else text += "; /liquids defines " + quoted_list(liquids);
+      problems.push_back({append_pointer(append_pointer(section_pointer("pipeline"), i), "params") + "/liquid", text});
+    }
+  }
 
   if (doc.contains("domain")) check_box(doc["domain"], "/domain", problems);
   if (const json* blocks = array_at(doc, "particles")) {

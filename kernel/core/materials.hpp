@@ -8,6 +8,8 @@
 #include <string>
 #include <vector>
 
+#include "granula/plugin.hpp"
+
 namespace granula::kernel {
 
 struct Material {
@@ -29,9 +31,21 @@ struct Species {
   double max_radius = 0.0;
 };
 
+struct Liquid {
+  std::string name;
+  LiquidProperties properties;
+};
+
 struct MaterialTable {
   std::vector<Material> materials;
   std::vector<Species> species;
+  std::vector<Liquid> liquids;
+
+  const Liquid* liquid(const std::string& name) const {
+    for (const Liquid& l : liquids)
+      if (l.name == name) return &l;
+    return nullptr;
+  }
 
   std::int32_t material_index(const std::string& name) const {
     for (std::size_t k = 0; k < materials.size(); ++k)

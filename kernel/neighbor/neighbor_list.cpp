@@ -67,6 +67,7 @@ void NeighborList::bin(const Vec3* x, std::size_t n, double cell) {
   ny_ = std::max(1, static_cast<int>(std::floor(extent.y / cell)));
   nz_ = std::max(1, static_cast<int>(std::floor(extent.z / cell)));
   const double sx = nx_ / extent.x, sy = ny_ / extent.y, sz = nz_ / extent.z;
+  inv_cell_ = {sx, sy, sz};
   const std::size_t ncell = static_cast<std::size_t>(nx_) * ny_ * nz_;
   cell_of_.resize(n);
   for (std::size_t i = 0; i < n; ++i) {

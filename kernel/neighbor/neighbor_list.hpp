@@ -7,6 +7,8 @@
 // rebuild the slots of pairs present in both lists are carried over by merging
 // the sorted rows, so the step loop never searches for a pair's history, and no
 // history moves.
+#include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <vector>
 
@@ -69,6 +71,33 @@ class NeighborList {
   // re-sorting the store in this order puts neighbours close in memory.
   const std::vector<std::int32_t>& cell_order() const { return cell_items_; }
 
+  // Calls f(j) for every particle binned at the last build() into a cell that
+  // overlaps the box [lo, hi]. Between builds the particles have moved less
+  // than half the skin from where they were binned, so a caller widens its box
+  // by skin / 2. Indices stay valid until the store changes, which always
+  // forces a build before the next force stage.
+  template <class F>
+  void for_each_in_box(const Vec3& lo, const Vec3& hi, F&& f) const {
+    if (cell_start_.empty()) return;
+    auto cell_range = [](double a, double b, double origin, double inv, int n, int& c0, int& c1) {
+      c0 = std::clamp(static_cast<int>(std::floor((a - origin) * inv)), 0, n - 1);
+      c1 = std::clamp(static_cast<int>(std::floor((b - origin) * inv)), 0, n - 1);
+    };
+    int x0, x1, y0, y1, z0, z1;
+    cell_range(lo.x, hi.x, lo_.x, inv_cell_.x, nx_, x0, x1);
+    cell_range(lo.y, hi.y, lo_.y, inv_cell_.y, ny_, y0, y1);
+    cell_range(lo.z, hi.z, lo_.z, inv_cell_.z, nz_, z0, z1);
+    for (int z = z0; z <= z1; ++z)
+      for (int y = y0; y <= y1; ++y)
+        for (int x = x0; x <= x1; ++x) {
+          const int c = (z * ny_ + y) * nx_ + x;
+          for (int k = cell_start_[static_cast<std::size_t>(c)]; k < cell_start_[static_cast<std::size_t>(c) + 1]; ++k)
+            f(cell_items_[static_cast<std::size_t>(k)]);
+        }
+  }
+  // Particles binned at the last build.
+  std::size_t binned_count() const { return cell_of_.size(); }
+
   std::size_t rows() const { return offsets_.empty() ? 0 : offsets_.size() - 1; }
   const std::vector<std::int32_t>& offsets() const { return offsets_; }
   const std::vector<std::int32_t>& neighbors() const { return neighbors_; }
@@ -87,6 +116,7 @@ class NeighborList {
   double skin_ = 0.0;
   double cell_ = 0.0;
   int nx_ = 1, ny_ = 1, nz_ = 1;
+  Vec3 inv_cell_;  // cells per metre along x, y, z
   std::vector<std::int32_t> cell_of_, cell_start_, cell_items_;
 
   std::vector<std::int32_t> offsets_, neighbors_;

@@ -72,6 +72,12 @@ nlohmann::json make_summary(Simulation& sim, double wall, double timed_wall, std
   for (const auto& f : sim.time_step_findings())
     ts.push_back({{"source", f.source}, {"what", f.what}, {f.is_limit ? "dt_limit_s" : "time_scale_s", f.dt_limit}});
   s["time_step"] = ts;
+  // The last row of timeseries.csv, by name: what plugins counted over the run
+  // (droplets lost, gas samples clamped to a grid, ...) without reading the CSV.
+  nlohmann::json final_values = nlohmann::json::object();
+  const ObservableTable& obs = sim.observe();
+  for (std::size_t k = 0; k < obs.names.size(); ++k) final_values[obs.names[k]] = obs.values[k];
+  s["observables"] = final_values;
   return s;
 }
 

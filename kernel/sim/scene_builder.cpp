@@ -62,6 +62,15 @@ void add_materials(const LoadedConfig& config, MaterialTable& table) {
       for (const auto& [k, v] : m.at("properties").items()) mat.properties[k] = v.get<double>();
     table.materials.push_back(std::move(mat));
   }
+  for (const json& l : config.doc.at("liquids")) {
+    Liquid liquid;
+    liquid.name = l.at("name").get<std::string>();
+    liquid.properties.density = l.at("density").get<double>();
+    liquid.properties.surface_tension = l.at("surface_tension").get<double>();
+    liquid.properties.viscosity = l.at("viscosity").get<double>();
+    liquid.properties.contact_angle = l.at("contact_angle").get<double>();
+    table.liquids.push_back(std::move(liquid));
+  }
   const json& species = config.doc.at("species");
   for (std::size_t s = 0; s < species.size(); ++s) {
     const json& e = species[s];

@@ -116,6 +116,7 @@ StepContext Simulation::step_context(bool sample) {
   ctx.particles = store_.view();
   ctx.wall_elements = walls_.element_view();
   ctx.sample_step = sample;
+  ctx.scene = &scene_query_;
   return ctx;
 }
 

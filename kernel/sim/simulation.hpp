@@ -21,6 +21,7 @@
 #include "sim/contact_log.hpp"
 #include "sim/pair_contacts.hpp"
 #include "sim/plugin_slot.hpp"
+#include "sim/scene_query.hpp"
 #include "walls/wall_contacts.hpp"
 #include "walls/wall_set.hpp"
 
@@ -176,6 +177,7 @@ class Simulation {
   // History fields that hold their pairs (wall contacts) in the batch.
   std::vector<PairHistoryId> pair_holds_, wall_holds_;
   std::vector<Vec3> snapshot_;
+  KernelSceneQuery scene_query_{store_, neighbors_, walls_};
 };
 
 }  // namespace granula::kernel

@@ -97,6 +97,16 @@ class Simulation::Setup final : public SetupContext {
   }
   const char* output_dir() const override { return sim_.output_dir_.c_str(); }
   double expected_impact_speed() const override { return sim_.settings_.expected_impact_speed; }
+  bool liquid(const char* name, LiquidProperties* out) const override {
+    const Liquid* l = sim_.materials_.liquid(name ? name : "");
+    if (!l) return false;
+    if (out) *out = l->properties;
+    return true;
+  }
+  void domain(Vec3* lo, Vec3* hi) const override {
+    if (lo) *lo = sim_.settings_.domain_min;
+    if (hi) *hi = sim_.settings_.domain_max;
+  }
 
  private:
   Simulation& sim_;
@@ -135,6 +145,9 @@ class ObservableWriter final : public ObservableSink {
   explicit ObservableWriter(std::vector<double>& values) : values_(values) {}
   void set(ObservableId id, double value) override {
     if (id.valid() && static_cast<std::size_t>(id.index) < values_.size()) values_[static_cast<std::size_t>(id.index)] = value;
+  }
+  void add(ObservableId id, double value) override {
+    if (id.valid() && static_cast<std::size_t>(id.index) < values_.size()) values_[static_cast<std::size_t>(id.index)] += value;
   }
 
  private:

@@ -149,6 +149,11 @@ class WallSet {
   // Throws std::logic_error if n differs from the count of the last build.
   void find_contacts(const Vec3* x, const Vec3* v, const Vec3* w, const double* r, std::size_t n, double range,
                      WallContacts& out, double held_range = 0.0);
+  // ---- Queries for spheres the kernel does not store (droplets, insertions):
+  // for each sphere, the element it touches (gap = distance - r <= 0) with the
+  // smallest gap, ties to the lowest element, or -1. Serial; at the current time.
+  void touching_elements(const Vec3* x, const double* r, std::size_t n, std::int32_t* element) const;
+
   // The contacts that ended at the last find_contacts, in particle order.
   const std::vector<EndedWallContact>& ended_contacts() const { return ended_; }
   const std::vector<std::int32_t>& candidate_offsets() const { return offsets_; }
@@ -219,6 +224,7 @@ class WallSet {
   bool remap_pending_ = false;
   CandidateStats stats_;
   std::vector<std::unique_ptr<ThreadScratch>> scratch_;
+  mutable std::unique_ptr<ThreadScratch> query_scratch_;  // touching_elements (serial)
 
   std::vector<std::vector<Vec3>> surface_vertices_;
   std::vector<std::vector<std::int32_t>> surface_triangles_, surface_elements_;

@@ -61,7 +61,13 @@ class LiquidBridges final : public Plugin {
     obs_particles_ = d.observable("liquid_on_particles", "m^3");
     obs_in_bridges_ = d.observable("liquid_in_bridges", "m^3");
     obs_walls_ = d.observable("liquid_on_walls", "m^3");
-    obs_injected_ = d.observable("liquid_injected", "m^3");
+    // The balance columns: sources (droplet nozzle, spray zone, homogeneous
+    // wetting) add what they injected, what is in flight and what they lost;
+    // this plugin adds the liquid of bridges that vanished without rupture.
+    // Declared here too, so every wet run has the whole balance.
+    obs_initial_ = d.observable("liquid_initial", "m^3");
+    d.observable("liquid_injected", "m^3");
+    d.observable("liquid_in_flight", "m^3");
     obs_lost_ = d.observable("liquid_lost", "m^3");
     obs_film_ = d.observable("mean_film_thickness", "m");
     obs_formed_ = d.observable("bridges_formed", "1");  // cumulative
@@ -80,6 +86,10 @@ class LiquidBridges final : public Plugin {
       double* cell = walls.scalar(cell_liquid_);
       for (std::size_t e = 0; e < walls.size; ++e) cell[e] = wall_liquid_volume_for_film(wall_film_, walls.area[e]);
     }
+    initial_total_ = 0.0;
+    for (std::size_t i = 0; i < p.size; ++i) initial_total_ += liquid[i];
+    if (walls.size > 0)
+      for (std::size_t e = 0; e < walls.size; ++e) initial_total_ += walls.scalar(cell_liquid_)[e];
     update_range(p, walls);
   }
 
@@ -128,27 +138,21 @@ class LiquidBridges final : public Plugin {
     const ParticleView& p = ctx.particles;
     const WallElementView& we = ctx.wall_elements;
     const double* liquid = p.scalar(liquid_);
-    const double* received = p.scalar(received_);
-    double on_particles = 0.0, injected = 0.0, film = 0.0, on_walls = 0.0;
+    double on_particles = 0.0, film = 0.0, on_walls = 0.0;
     for (std::size_t i = 0; i < p.size; ++i) {
       on_particles += liquid[i];
-      injected += received[i];
       film += particle_film_thickness(liquid[i], p.radius[i]);
     }
     if (we.size > 0) {
       const double* cell = we.scalar(cell_liquid_);
-      const double* cell_received = we.scalar(cell_received_);
-      for (std::size_t e = 0; e < we.size; ++e) {
-        on_walls += cell[e];
-        injected += cell_received[e];
-      }
+      for (std::size_t e = 0; e < we.size; ++e) on_walls += cell[e];
     }
     sink.set(obs_bridges_, static_cast<double>(bridges_));
     sink.set(obs_particles_, on_particles);
     sink.set(obs_in_bridges_, bridge_volume_);
     sink.set(obs_walls_, on_walls);
-    sink.set(obs_injected_, injected);
-    sink.set(obs_lost_, lost_);
+    sink.set(obs_initial_, initial_total_);
+    sink.add(obs_lost_, lost_);
     sink.set(obs_film_, p.size > 0 ? film / static_cast<double>(p.size) : 0.0);
     sink.set(obs_formed_, static_cast<double>(formed_));
     sink.set(obs_ruptured_, static_cast<double>(ruptured_));
@@ -195,8 +199,8 @@ class LiquidBridges final : public Plugin {
   ParticleScalarId liquid_, received_;
   WallScalarId cell_liquid_, cell_received_;
   PairHistoryId pair_bridge_, wall_bridge_;
-  ObservableId obs_bridges_, obs_particles_, obs_in_bridges_, obs_walls_, obs_injected_, obs_lost_, obs_film_, obs_formed_,
-      obs_ruptured_;
+  ObservableId obs_bridges_, obs_particles_, obs_in_bridges_, obs_walls_, obs_initial_, obs_lost_, obs_film_, obs_formed_, obs_ruptured_;
+  double initial_total_ = 0.0;  // particles and walls at set-up
   double range_ = 0.0;
   double held_range_ = 0.0;  // existing bridges up to their rupture distance
   std::size_t bridges_ = 0, formed_ = 0, ruptured_ = 0;

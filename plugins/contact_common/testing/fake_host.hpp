@@ -75,6 +75,7 @@ class FakeSink final : public ObservableSink {
  public:
   std::map<std::int32_t, double> values;
   void set(ObservableId id, double value) override { values[id.index] = value; }
+  void add(ObservableId id, double value) override { values[id.index] += value; }
 };
 
 class FakeSetup final : public SetupContext {
@@ -110,6 +111,18 @@ class FakeSetup final : public SetupContext {
   Plugin* find_plugin(const char*) const override { return nullptr; }
   const char* output_dir() const override { return "."; }
   double expected_impact_speed() const override { return impact_speed; }
+  bool liquid(const char* name, LiquidProperties* out) const override {
+    const auto it = liquids.find(name ? name : "");
+    if (it == liquids.end()) return false;
+    if (out) *out = it->second;
+    return true;
+  }
+  void domain(Vec3* lo, Vec3* hi) const override {
+    if (lo) *lo = domain_min;
+    if (hi) *hi = domain_max;
+  }
+  std::map<std::string, LiquidProperties> liquids;
+  Vec3 domain_min{-1, -1, -1}, domain_max{1, 1, 1};
 };
 
 class FakeTimeStepReport final : public TimeStepReport {

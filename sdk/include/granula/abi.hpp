@@ -18,7 +18,9 @@
 // plugin.hpp, views.hpp, span.hpp, vec3.hpp, log.hpp).
 // 2: Declarations::changes_particle_mass, hold_pairs, hold_wall_contacts and
 //    Plugin::held_range.
-#define GRANULA_ABI_VERSION 2
+// 3: SceneQuery (StepContext::scene), SetupContext::liquid and ::domain,
+//    ObservableSink::add.
+#define GRANULA_ABI_VERSION 3
 
 #define GRANULA_PP_CAT_(a, b) a##b
 #define GRANULA_PP_CAT(a, b) GRANULA_PP_CAT_(a, b)

@@ -77,11 +77,22 @@ struct SpeciesInfo {
   double max_radius;
 };
 
+// The gas at one point, as a gas-field plugin answers it (Plugin::sample_gas).
 struct GasSample {
-  Vec3 velocity;       // m/s
+  Vec3 velocity;           // m/s
   Vec3 pressure_gradient;  // Pa/m
-  double density;      // kg/m^3
-  double viscosity;    // Pa s
+  double density;          // kg/m^3
+  double viscosity;        // Pa s
+};
+
+// One entry of the config's `liquids` section (SetupContext::liquid): the
+// properties a liquid's plugins share, so bridges, drying and the spray read
+// one definition.
+struct LiquidProperties {
+  double density = 0.0;          // kg/m^3
+  double surface_tension = 0.0;  // N/m
+  double viscosity = 0.0;        // Pa s (dynamic)
+  double contact_angle = 0.0;    // degrees, on the scene's solids
 };
 
 class Plugin;
@@ -103,9 +114,33 @@ class GRANULA_VISIBLE SetupContext {
   virtual const char* output_dir() const = 0;
   // The largest impact speed the user expects (for Hertz contact-time checks).
   virtual double expected_impact_speed() const = 0;
+  // The liquid of that name in the config's `liquids` section; false if there
+  // is none (the loader has already refused a params `liquid` naming none).
+  virtual bool liquid(const char* name, LiquidProperties* out) const = 0;
+  // The simulation domain: particles (and a plugin's own droplets) leaving it
+  // are lost.
+  virtual void domain(Vec3* lo, Vec3* hi) const = 0;
 
  protected:
   ~SetupContext() = default;
+};
+
+// Spatial questions about the current state (StepContext::scene), for plugins
+// that move things the kernel does not store, such as droplets, or that place
+// new particles. Answers use the particles' current positions and the walls at
+// the current time; each call handles a whole batch of query spheres.
+class GRANULA_VISIBLE SceneQuery {
+ public:
+  // For each sphere k (centre x[k], radius r[k]): the particle it touches or
+  // overlaps (gap = |x_p - x| - r_p - r <= 0) with the smallest gap, ties to
+  // the lowest index, or -1.
+  virtual void touching_particles(const Vec3* x, const double* r, std::size_t n, std::int32_t* particle) const = 0;
+  // The same for wall elements (a mesh triangle, or an analytic wall as one
+  // element), with the wall's gap (distance - r <= 0), or -1.
+  virtual void touching_wall_elements(const Vec3* x, const double* r, std::size_t n, std::int32_t* element) const = 0;
+
+ protected:
+  ~SceneQuery() = default;
 };
 
 // Time-step limits a plugin imposes, collected once at start.
@@ -145,6 +180,10 @@ class GRANULA_VISIBLE ParticleEditor {
 class GRANULA_VISIBLE ObservableSink {
  public:
   virtual void set(ObservableId id, double value) = 0;
+  // Adds to the column instead: for totals that several plugins contribute to
+  // under one name (liquid_injected, liquid_lost), each declaring the same
+  // observable. Columns start at 0 at every output time.
+  virtual void add(ObservableId id, double value) = 0;
 
  protected:
   ~ObservableSink() = default;

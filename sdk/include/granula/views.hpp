@@ -12,6 +12,8 @@
 
 namespace granula {
 
+class SceneQuery;
+
 // Handles to fields the kernel allocated for a plugin (see Declarations).
 struct ParticleScalarId { std::int32_t index = -1; bool valid() const { return index >= 0; } };
 struct ParticleVec3Id { std::int32_t index = -1; bool valid() const { return index >= 0; } };
@@ -133,6 +135,7 @@ struct StepContext {
   ParticleView particles;
   WallElementView wall_elements;
   bool sample_step = false;  // the kernel is measuring per-plugin shares this step
+  const SceneQuery* scene = nullptr;  // spatial queries on the current state (plugin.hpp)
 };
 
 }  // namespace granula
