@@ -45,7 +45,7 @@ inline bool sample_axisymmetric(const RzGrid& grid, const AxisFrame& frame, cons
   RzValues v;
   const bool inside = grid.interpolate(rho, z, &v);
   if (rho > 0.0) {
-    const Vec3 e_r = radial / rho;
+    const Vec3 e_r = (1.0 / rho) * radial;
     const Vec3 e_theta = cross(frame.axis, e_r);
     *velocity = v.u_r * e_r + v.u_theta * e_theta + v.u_z * frame.axis;
     *pressure_gradient = v.dp_dr * e_r + v.dp_dz * frame.axis;

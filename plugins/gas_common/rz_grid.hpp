@@ -16,6 +16,7 @@
 #include <charconv>
 #include <cmath>
 #include <cstddef>
+#include <cstdint>
 #include <fstream>
 #include <istream>
 #include <sstream>
@@ -93,19 +94,26 @@ inline bool parse_number(std::string_view s, double* out) {
   return ec == std::errc() && end == s.data() + s.size();
 }
 
-// One grid direction: strictly increasing nodes, with a direct index when the
-// spacing is uniform (as an OpenFOAM `array` set writes it).
+// One grid direction: strictly increasing nodes. The cell holding a value is
+// found in O(1) on any spacing: a uniform table of 4 buckets per cell gives
+// the cell at each bucket's left edge, and a short scan from there (one step
+// or none unless the cells' sizes vary by far more than 4x) finds the cell.
 class GridAxis {
  public:
   GridAxis() = default;
   explicit GridAxis(std::vector<double> nodes) : x_(std::move(nodes)) {
-    const std::size_t n = x_.size();
-    const double span = x_.back() - x_.front();
-    const double dx = span / static_cast<double>(n - 1);
-    uniform_ = true;
-    for (std::size_t i = 0; i < n && uniform_; ++i)
-      uniform_ = std::fabs(x_[i] - (x_.front() + static_cast<double>(i) * dx)) <= kCoordinateTolerance * span;
-    inv_dx_ = 1.0 / dx;
+    const std::size_t cells = x_.size() - 1;
+    const std::size_t buckets = 4 * cells;
+    inv_bucket_ = static_cast<double>(buckets) / (x_.back() - x_.front());
+    first_cell_.resize(buckets);
+    std::size_t i = 0;
+    for (std::size_t b = 0; b < buckets; ++b) {
+      const double left = x_.front() + static_cast<double>(b) / inv_bucket_;
+      while (i + 1 < cells && left >= x_[i + 1]) ++i;
+      first_cell_[b] = static_cast<std::uint32_t>(i);
+    }
+    inv_width_.resize(cells);
+    for (std::size_t c = 0; c < cells; ++c) inv_width_[c] = 1.0 / (x_[c + 1] - x_[c]);
   }
   const std::vector<double>& nodes() const { return x_; }
   double front() const { return x_.front(); }
@@ -114,24 +122,21 @@ class GridAxis {
   // The cell [x_i, x_i+1] holding v (front <= v <= back) and the fraction t of v in it.
   std::size_t cell(double v, double* t) const {
     const std::size_t last = x_.size() - 2;
-    std::size_t i;
-    if (uniform_) {
-      const double f = (v - x_.front()) * inv_dx_;
-      i = f > 0.0 ? std::min(static_cast<std::size_t>(f), last) : 0;
-      while (i > 0 && v < x_[i]) --i;  // round-off of f: at most one step
-      while (i < last && v > x_[i + 1]) ++i;
-    } else {
-      const auto it = std::upper_bound(x_.begin(), x_.end(), v);
-      i = it == x_.begin() ? 0 : std::min(static_cast<std::size_t>(it - x_.begin()) - 1, last);
-    }
-    *t = (v - x_[i]) / (x_[i + 1] - x_[i]);
+    const double f = (v - x_.front()) * inv_bucket_;
+    const std::size_t b = f > 0.0 ? std::min(static_cast<std::size_t>(f), first_cell_.size() - 1) : 0;
+    std::size_t i = first_cell_[b];
+    while (i < last && v >= x_[i + 1]) ++i;
+    while (i > 0 && v < x_[i]) --i;  // round-off at a bucket's edge
+    // A node's value exactly: t = 0 at x_i (i <= last), t = 1 at the last node.
+    *t = v >= x_.back() ? 1.0 : (v - x_[i]) * inv_width_[i];
     return i;
   }
 
  private:
   std::vector<double> x_;
-  bool uniform_ = false;
-  double inv_dx_ = 0.0;
+  std::vector<std::uint32_t> first_cell_;  // by bucket
+  std::vector<double> inv_width_;          // 1 / (x_i+1 - x_i), by cell
+  double inv_bucket_ = 0.0;
 };
 
 }  // namespace detail
@@ -191,7 +196,7 @@ class RzGrid {
   const std::string& case_hash() const { return case_hash_; }
 
   // Bilinear interpolation at (rho, z), rho >= 0 being the distance from the
-  // axis. The field's domain is 0 <= rho <= r_max, z_min <= z <= z_max: a point
+  // axis. The cell is found in O(1) (GridAxis). The field's domain is 0 <= rho <= r_max, z_min <= z <= z_max: a point
   // beyond r_max or outside z is clamped to the grid's edge and the function
   // returns false. Between the axis and a first node r_0 > 0 the axis fills
   // the gap (axisymmetry, no clamping): u_r, u_theta and dp_dr fall linearly

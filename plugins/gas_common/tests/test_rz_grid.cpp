@@ -138,22 +138,29 @@ TEST(RzGrid, RefusesBadFilesNamingFileAndLine) {
 }
 
 TEST(RzGrid, BilinearInterpolationIsExactForABilinearField) {
-  // Non-uniform r and z (binary search) and a uniform grid (direct index):
-  // a bilinear field is reproduced to round-off (1e-12 absolute on values of
-  // order 100) anywhere inside, and exactly at the nodes.
-  const std::vector<std::vector<double>> r_sets{{0.01, 0.03, 0.04, 0.08, 0.135}, {0.0, 0.025, 0.05, 0.075, 0.1}};
-  const std::vector<std::vector<double>> z_sets{{-0.02, 0.0, 0.05, 0.07, 0.3}, {0.0, 0.1, 0.2, 0.3}};
-  for (int k = 0; k < 2; ++k) {
+  // Non-uniform r and z, a uniform grid, and cells whose widths differ 10^4
+  // times (the bucket table's scan): a bilinear field is reproduced to
+  // round-off (1e-12 absolute on values of order 100) anywhere inside, and
+  // exactly at the nodes.
+  const std::vector<std::vector<double>> r_sets{
+      {0.01, 0.03, 0.04, 0.08, 0.135}, {0.0, 0.025, 0.05, 0.075, 0.1}, {0.02, 0.02001, 0.0201, 0.021, 0.1, 0.1001, 0.2}};
+  const std::vector<std::vector<double>> z_sets{
+      {-0.02, 0.0, 0.05, 0.07, 0.3}, {0.0, 0.1, 0.2, 0.3}, {0.0, 1e-5, 1e-4, 0.3, 0.30001, 0.5}};
+  for (int k = 0; k < 3; ++k) {
     const auto& r = r_sets[k];
     const auto& z = z_sets[k];
     std::vector<RzValues> values;
     for (double zj : z)
       for (double ri : r) values.push_back(bilinear(ri, zj));
     const gas::RzGrid g(r, z, values);
-    for (int a = 0; a <= 40; ++a)
-      for (int b = 0; b <= 40; ++b) {
-        const double rho = r.front() + (r.back() - r.front()) * a / 40.0;
-        const double zz = z.front() + (z.back() - z.front()) * b / 40.0;
+    // Sample points: a 41 x 41 lattice plus points inside every cell.
+    std::vector<double> rs, zs;
+    for (int a = 0; a <= 40; ++a) rs.push_back(r.front() + (r.back() - r.front()) * a / 40.0);
+    for (int b = 0; b <= 40; ++b) zs.push_back(z.front() + (z.back() - z.front()) * b / 40.0);
+    for (std::size_t i = 0; i + 1 < r.size(); ++i) rs.push_back(r[i] + 0.37 * (r[i + 1] - r[i]));
+    for (std::size_t j = 0; j + 1 < z.size(); ++j) zs.push_back(z[j] + 0.61 * (z[j + 1] - z[j]));
+    for (const double rho : rs)
+      for (const double zz : zs) {
         RzValues v;
         ASSERT_TRUE(g.interpolate(rho, zz, &v));
         const RzValues w = bilinear(rho, zz);
