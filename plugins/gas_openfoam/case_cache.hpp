@@ -155,8 +155,10 @@ inline std::optional<double> metadata_number(const std::vector<std::string>& com
   const std::string tag = std::string(key) + ":";
   for (const auto& line : comments) {
     std::size_t at = line.find(tag);
-    while (at != std::string::npos && at > 0 && (std::isalnum(static_cast<unsigned char>(line[at - 1])) || line[at - 1] == '_'))
-      at = line.find(tag, at + 1);
+    auto inside_a_word = [&](std::size_t i) {
+      return i > 0 && (std::isalnum(static_cast<unsigned char>(line[i - 1])) || line[i - 1] == '_');
+    };
+    while (at != std::string::npos && inside_a_word(at)) at = line.find(tag, at + 1);
     if (at == std::string::npos) continue;
     const char* p = line.data() + at + tag.size();
     const char* end = line.data() + line.size();

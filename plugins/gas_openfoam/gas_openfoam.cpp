@@ -52,8 +52,8 @@ class GasOpenFoam final : public granula::Plugin {
     const double viscosity = granula::param<double>(params, "viscosity");
 
     RzGrid grid = cached_or_computed();
-    check_property(grid, "density", "density", density, "kg/m^3");
-    check_property(grid, "viscosity", "viscosity", viscosity, "Pa s");
+    check_property(grid, "density", density, "kg/m^3");
+    check_property(grid, "viscosity", viscosity, "Pa s");
     log_.info("{}: {} x {} (r x z) nodes, r in [{}, {}] m, z in [{}, {}] m, case_hash {}", field_file_.string(),
               grid.nr(), grid.nz(), grid.r().front(), grid.r().back(), grid.z().front(), grid.z().back(),
               grid.case_hash());
@@ -99,8 +99,8 @@ class GasOpenFoam final : public granula::Plugin {
     const std::string what = "the gas field " + field_file_.string() + " " + why +
                              ", so it must be computed from the OpenFOAM case " + case_dir_.string();
     if (of::find_executable("simpleFoam", std::getenv("PATH")).empty())
-      throw std::runtime_error(what + ", but OpenFOAM is not installed (no simpleFoam on PATH): install Debian's package '" +
-                               of::kDebianPackage + "' (apt-get install " + of::kDebianPackage + ")");
+      throw std::runtime_error(what + ", but OpenFOAM is not installed (no simpleFoam on PATH): install Debian's " +
+                               "package '" + of::kDebianPackage + "' (apt-get install " + of::kDebianPackage + ")");
     if (::access(script_.c_str(), X_OK) != 0)
       throw std::runtime_error(what + ", but its script " + script_.string() +
                                " is missing or not executable (params/script; chmod +x it)");
@@ -110,13 +110,14 @@ class GasOpenFoam final : public granula::Plugin {
     const fs::path work_dir = field_file_.string() + ".work";
     log_.info("{}; running {} (log: {})", what, script_.string(), log_file.string());
     const auto t0 = std::chrono::steady_clock::now();
-    const int status =
-        of::run_logged({script_.string(), field_file_.string(), work_dir.string(), "--case", case_dir_.string()}, log_file);
+    const std::vector<std::string> argv = {script_.string(), field_file_.string(), work_dir.string(), "--case",
+                                           case_dir_.string()};
+    const int status = of::run_logged(argv, log_file);
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     if (status != 0)
       throw std::runtime_error(script_.string() + " failed (exit status " + std::to_string(status) + ") after " +
-                               std::to_string(static_cast<int>(seconds)) + " s; the end of " + log_file.string() + ":\n" +
-                               of::tail_lines(log_file, 8));
+                               std::to_string(static_cast<int>(seconds)) + " s; the end of " + log_file.string() +
+                               ":\n" + of::tail_lines(log_file, 8));
     RzGrid grid = RzGrid::read(field_file_.string());
     if (grid.case_hash() != hash)
       throw std::runtime_error(script_.string() + " wrote " + field_file_.string() + " with case_hash '" +
@@ -128,13 +129,15 @@ class GasOpenFoam final : public granula::Plugin {
 
   // The field's pressure gradient was scaled with the case's density, and its
   // flow computed with the case's viscosity: params that differ are an error.
-  void check_property(const RzGrid& grid, const char* key, const char* param, double value, const char* unit) const {
+  // `key` is both the param and the field file's metadata name.
+  void check_property(const RzGrid& grid, const char* key, double value, const char* unit) const {
+    using granula::gas::detail::number_text;
     const auto recorded = granula::gas_openfoam::metadata_number(grid.comments(), key);
     if (!recorded) return;
     if (std::fabs(*recorded - value) > 1e-6 * std::fabs(*recorded))
-      throw std::runtime_error(std::string("params/") + param + " is " + granula::gas::detail::number_text(value) + " " +
-                               unit + ", but the case computed its field with " +
-                               granula::gas::detail::number_text(*recorded) + " " + unit + " (" + field_file_.string() +
+      throw std::runtime_error(std::string("params/") + key + " is " + number_text(value) + " " + unit +
+                               ", but the case computed its field with " + number_text(*recorded) + " " + unit +
+                               " (" + field_file_.string() +
                                "): set the same value, or change the case's constant/transportProperties");
   }
 

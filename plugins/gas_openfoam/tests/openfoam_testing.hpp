@@ -53,8 +53,9 @@ inline void write_text(const fs::path& file, const std::string& text, bool execu
     std::ofstream out(file);
     out << text;
   }
+  using fs::perms;
   if (executable)
-    fs::permissions(file, fs::perms::owner_all | fs::perms::group_read | fs::perms::group_exec, fs::perm_options::replace);
+    fs::permissions(file, perms::owner_all | perms::group_read | perms::group_exec, fs::perm_options::replace);
 }
 
 inline std::string read_text(const fs::path& file) {

@@ -251,7 +251,8 @@ TEST(GasOpenFoam, ServesTheCommittedRotorFieldAsGasRzGridDoes) {
   const auto dir = granula::test::scratch_dir("committed");
   oft::ScopedEnv path("PATH", bare_path(dir / "bin"));
   const fs::path field = oft::rotor_case() / "rotor_gas_field.csv";
-  auto sim = granula::test::build(oft::scene({{"case", oft::rotor_case().string()}, {"field_file", field.string()}}), dir);
+  const json params = {{"case", oft::rotor_case().string()}, {"field_file", field.string()}};
+  auto sim = granula::test::build(oft::scene(params), dir);
   const granula::Plugin& gas = oft::gas_plugin(*sim);
   oft::expect_rotor_field_physics(gas);
   // The same numbers as the shared sampler gives on the same file.

@@ -6,7 +6,9 @@
 #include <gtest/gtest.h>
 
 #include <chrono>
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 
 #include "case_cache.hpp"
@@ -42,7 +44,8 @@ TEST(GasOpenFoamRun, TheRotorCaseEndToEndThenFromTheCache) {
     const std::string log = oft::read_text(field.string() + ".log");
     EXPECT_NE(log.find("run_case.sh: wrote " + field.string()), std::string::npos) << log;
     EXPECT_NE(log.find(" iterations, "), std::string::npos) << "no convergence summary from export_grid.py:\n" << log;
-    std::printf("[ gas.openfoam ] case run and exported in %.1f s:\n%s", run_s, log.c_str());
+    std::printf("[ gas.openfoam ] case run and exported in %.1f s; mean u_z across the gap at z = 1 mm: %.2f m/s\n%s",
+                run_s, oft::gap_mean_axial_velocity(oft::gas_plugin(*sim), 1e-3, 0.0), log.c_str());
     oft::expect_rotor_field_physics(oft::gas_plugin(*sim));
   }
 
@@ -58,9 +61,11 @@ TEST(GasOpenFoamRun, TheRotorCaseEndToEndThenFromTheCache) {
   for (std::size_t j = 0; j < fresh.nz(); ++j)
     for (std::size_t i = 0; i < fresh.nr(); ++i) {
       const auto &a = fresh.at(i, j), &b = committed.at(i, j);
-      worst_u = std::max({worst_u, std::fabs(a.u_r - b.u_r), std::fabs(a.u_theta - b.u_theta), std::fabs(a.u_z - b.u_z)});
+      worst_u = std::max(
+          {worst_u, std::fabs(a.u_r - b.u_r), std::fabs(a.u_theta - b.u_theta), std::fabs(a.u_z - b.u_z)});
       worst_dp = std::max({worst_dp, std::fabs(a.dp_dr - b.dp_dr), std::fabs(a.dp_dz - b.dp_dz)});
     }
+  std::printf("[ gas.openfoam ] fresh vs committed field: %.3g m/s, %.3g Pa/m at most\n", worst_u, worst_dp);
   EXPECT_LT(worst_u, 0.05) << "m/s; the committed rotor_gas_field.csv is not what this case gives";
   EXPECT_LT(worst_dp, 20.0) << "Pa/m (the gradient reaches 4.4e3 Pa/m near the gap)";
 
