@@ -95,6 +95,25 @@ def granula_config(scene, variant, work):
             {"plugin": "liquid.capillary_israelachvili", "params": {"surface_tension": 0.07575, "contact_angle": 28.65}},
             {"plugin": "liquid.viscous_lubrication", "params": {"viscosity": 1.01e-3}},
         ]
+    if variant == "spray":
+        # The wet pipeline on a dry bed, plus the paper's spray: 400,000 droplets/s
+        # of 0.2 mm water at 35 m/s in a 60-degree cone from a horizontal nozzle at
+        # r = 0.10 m, z = 0.03 m, pointing in the plate's sense of rotation, with
+        # gravity and drag in still air (shared/PHYSICS.md, Droplets). The row's
+        # "spray share" is the droplet phase's share of the wall time.
+        water = {"name": "water", "density": 1000, "surface_tension": 0.07575, "viscosity": 1.01e-3,
+                 "contact_angle": 28.65}
+        cfg["liquids"] = [water]
+        cfg["pipeline"] += [
+            {"plugin": "gas.uniform", "params": {"velocity": [0, 0, 0], "pressure_gradient": [0, 0, 0],
+                                                 "density": 1.18, "viscosity": 1.7894e-5}},
+            {"plugin": "liquid.bridges", "params": {"contact_angle": 28.65}},
+            {"plugin": "liquid.capillary_israelachvili", "params": {"surface_tension": 0.07575, "contact_angle": 28.65}},
+            {"plugin": "liquid.viscous_lubrication", "params": {"viscosity": 1.01e-3}},
+            {"plugin": "source.droplet_nozzle",
+             "params": {"position": [0.10, 0, 0.03], "axis": [0, 1, 0], "cone_angle": 60, "droplet_diameter": 2e-4,
+                        "speed": 35, "droplet_rate": 400000, "liquid": "water", "gas": "gas.uniform"}},
+        ]
     path = os.path.join(work, f"{scene}_{variant}.json")
     json.dump(cfg, open(path, "w"), indent=1)
     return path
@@ -114,7 +133,10 @@ def run_granula(scene, variant, threads, work):
             "ke": float(last["kinetic_energy"]), "cpp": 2.0 * float(last["n_contacts"]) / n,
             "rebuilds": s["neighbor_rebuilds"], "wall_rebuilds": s["wall_candidate_rebuilds"],
             # liquid bridges per particle at the end (wet variants), beside contacts
-            "bpp": float(last["n_bridges"]) / n if "n_bridges" in last else 0.0}
+            "bpp": float(last["n_bridges"]) / n if "n_bridges" in last else 0.0,
+            # the droplet phase's share of the wall time (spray variant)
+            "spray_share": s["plugins"].get("source.droplet_nozzle", {}).get("wall_time_share", ""),
+            "droplets": float(last["n_droplets"]) if "n_droplets" in last else ""}
 
 
 def run_liggghts(scene, ranks, work):
@@ -166,7 +188,8 @@ def main():
     ap.add_argument("--tag", default="bench", help="results go to bench/results/<tag>.csv and <tag>.md")
     ap.add_argument("--variants", default="peer,default",
                     help="granula variants: peer, default, analytic_disc, liquid_idle (peer + liquid plugins, no liquid), "
-                         "wet (peer + liquid plugins, a water film on every particle)")
+                         "wet (peer + liquid plugins, a water film on every particle), "
+                         "spray (peer + liquid plugins on a dry bed + the paper's droplet nozzle in still air)")
     args = ap.parse_args()
     ensure_tools()
     os.makedirs(RESULTS, exist_ok=True)
@@ -205,7 +228,9 @@ def main():
                              "neighbor_rebuilds": ss[-1].get("rebuilds", ""), "wall_rebuilds": ss[-1].get("wall_rebuilds", ""),
                              "bridges_per_particle": round(ss[-1].get("bpp", 0.0), 3),
                              # cost per particle-step relative to the dry peer-physics run (liquid variants)
-                             "cost_vs_dry": round(dry / med, 3) if dry and code in ("liquid_idle", "wet") else "",
+                             "cost_vs_dry": round(dry / med, 3) if dry and code in ("liquid_idle", "wet", "spray") else "",
+                             "spray_share": round(ss[-1]["spray_share"], 4) if ss[-1].get("spray_share") != "" and "spray_share" in ss[-1] else "",
+                             "droplets_in_flight": ss[-1].get("droplets", ""),
                              "same_physics": same})
     stamp = time.strftime("%Y-%m-%d")
     csv_path = os.path.join(RESULTS, f"{args.tag}.csv")
@@ -214,12 +239,13 @@ def main():
         w.writeheader()
         w.writerows(rows)
     md = [f"# granula vs LIGGGHTS 3.8.0 ({stamp}, {args.repeats} interleaved repeats, medians)", "",
-          "| scene | threads/ranks | code | M particle-steps/s (median) | best | ratio vs LIGGGHTS | peak RSS MiB | particles at end | KE at end (J) | contacts/particle | bridges/particle | cost vs dry | rebuilds (list / wall) | same physics |",
-          "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
+          "| scene | threads/ranks | code | M particle-steps/s (median) | best | ratio vs LIGGGHTS | peak RSS MiB | particles at end | KE at end (J) | contacts/particle | bridges/particle | cost vs dry | spray share (droplets in flight) | rebuilds (list / wall) | same physics |",
+          "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
     for r in rows:
         md.append(f"| {r['scene']} | {r['threads']} | {r['code']} | {r['median_Mps']} | {r['best_Mps']} | {r['ratio_vs_liggghts']} | "
                   f"{r['peak_rss_MiB']} | {r['n_end']} | {r['ke_end_J']:.6g} | {r['contacts_per_particle']} | "
                   f"{r['bridges_per_particle'] or ''} | {r['cost_vs_dry']} | "
+                  f"{(str(r['spray_share']) + ' (' + str(int(r['droplets_in_flight'])) + ')') if r['spray_share'] != '' else ''} | "
                   f"{r['neighbor_rebuilds']} / {r['wall_rebuilds']} | {r['same_physics']} |")
     open(os.path.join(RESULTS, f"{args.tag}.md"), "w").write("\n".join(md) + "\n")
     print("\n".join(md))

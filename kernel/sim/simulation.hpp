@@ -61,6 +61,8 @@ class Simulation {
   WallSet& walls() { return walls_; }
   MaterialTable& materials() { return materials_; }
   NeighborList& neighbors() { return neighbors_; }
+  // What plugins get as StepContext::scene.
+  const SceneQuery& scene_query() const { return scene_query_; }
 
   // Pipeline order is call order within each stage.
   void add_plugin(std::unique_ptr<PluginInstance> instance, std::unique_ptr<PluginLog> log);
