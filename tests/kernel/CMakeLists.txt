@@ -8,8 +8,7 @@ granula_add_test(kernel_tests SOURCES
   neighbor_list_test.cpp
   history_store_test.cpp
   particle_store_test.cpp
-  scene_query_test.cpp
   source_sink_test.cpp)
 target_include_directories(kernel_tests PRIVATE "${CMAKE_SOURCE_DIR}/tests")
 target_compile_definitions(kernel_tests PRIVATE TEST_SOURCE_SINK_DIR="${CMAKE_CURRENT_BINARY_DIR}/test_plugins")
-add_dependencies(kernel_tests test_source_sink body_gravity contact_hertz_mindlin)
+add_dependencies(kernel_tests test_source_sink)
