@@ -31,7 +31,8 @@ constexpr std::size_t kMinParticlesPerThread = granula::kMinItemsPerThread;
 
 class BodyDrag final : public granula::Plugin {
  public:
-  explicit BodyDrag(const granula::CreateArgs& args) : log_(args.log), name_(args.instance_name ? args.instance_name : "body.drag") {
+  explicit BodyDrag(const granula::CreateArgs& args)
+      : log_(args.log), name_(args.instance_name ? args.instance_name : "body.drag") {
     const auto params = granula::parse_params(args);
     gas_name_ = granula::param<std::string>(params, "gas");
     const auto correlation = granula::param<std::string>(params, "correlation");
@@ -49,7 +50,8 @@ class BodyDrag final : public granula::Plugin {
       throw std::invalid_argument("params/gas: no pipeline entry is named \"" + gas_name_ +
                                   "\" (expected the name of a gas-field entry: its \"name\", or its plugin id, e.g. "
                                   "\"gas.uniform\", when it has none)");
-    if (gas_ == this) throw std::invalid_argument("params/gas: \"" + gas_name_ + "\" is this body.drag entry, not a gas field");
+    if (gas_ == this)
+      throw std::invalid_argument("params/gas: \"" + gas_name_ + "\" is this body.drag entry, not a gas field");
     acts_on_.assign(static_cast<std::size_t>(ctx.species_count()), species_names_.empty() ? 1 : 0);
     for (const auto& s : species_names_) {
       bool found = false;
@@ -62,7 +64,9 @@ class BodyDrag final : public granula::Plugin {
           found = true;
         }
       }
-      if (!found) throw std::invalid_argument("params/species: no species \"" + s + "\" in the scene (its species: " + known + ")");
+      if (!found)
+        throw std::invalid_argument("params/species: no species \"" + s + "\" in the scene (its species: " + known +
+                                    ")");
     }
   }
 
@@ -139,8 +143,9 @@ class BodyDrag final : public granula::Plugin {
     double drag = 0.0;
     for (int t = 0; t < team; ++t) {
       if (partial[t].no_gas)
-        throw std::runtime_error("params/gas: \"" + gas_name_ +
-                                 "\" answered no gas sample (no density > 0): it is not a gas-field plugin (role gas_field)");
+        throw std::runtime_error(
+            "params/gas: \"" + gas_name_ +
+            "\" answered no gas sample (no density > 0): it is not a gas-field plugin (role gas_field)");
       drag += partial[t].drag;
       fast_ += partial[t].fast;
     }
@@ -151,16 +156,17 @@ class BodyDrag final : public granula::Plugin {
     sink.set(mean_force_id_, last_mean_);
     if (fast_ > 0 && !warned_) {
       warned_ = true;
-      log_.warn("{}: the drag relaxation time m/k fell below 2 dt = {} s ({} particle-steps so far): the explicit "
-                "drag is inaccurate there and unstable once dt k/m > 1; reduce time.dt",
-                name_, 2.0 * ctx.dt, fast_);
+      log_.warn(
+          "{}: the drag relaxation time m/k fell below 2 dt = {} s ({} particle-steps so far): the explicit "
+          "drag is inaccurate there and unstable once dt k/m > 1; reduce time.dt",
+          name_, 2.0 * ctx.dt, fast_);
     }
   }
 
  private:
   struct Partial {
-    double drag = 0.0;         // sum of |F_D| (N)
-    std::uint64_t fast = 0;    // particles with dt k/m > 0.5
+    double drag = 0.0;       // sum of |F_D| (N)
+    std::uint64_t fast = 0;  // particles with dt k/m > 0.5
     bool no_gas = false;
   };
 

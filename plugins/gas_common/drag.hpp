@@ -44,7 +44,8 @@ enum class DragCorrelation : int {
 
 inline constexpr const char* correlation_name(DragCorrelation c) {
   switch (c) {
-    case DragCorrelation::kSchillerNaumann: return "schiller_naumann";
+    case DragCorrelation::kSchillerNaumann:
+      return "schiller_naumann";
   }
   return "?";
 }
@@ -77,7 +78,8 @@ inline double schiller_naumann_cd_re(double re) {
 // C_D Re of a correlation (finite for Re -> 0).
 inline double drag_coefficient_times_re(DragCorrelation c, double re) {
   switch (c) {
-    case DragCorrelation::kSchillerNaumann: return schiller_naumann_cd_re(re);
+    case DragCorrelation::kSchillerNaumann:
+      return schiller_naumann_cd_re(re);
   }
   return schiller_naumann_cd_re(re);
 }

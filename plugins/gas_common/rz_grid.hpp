@@ -79,7 +79,8 @@ inline std::vector<std::string_view> split_commas(std::string_view line) {
   std::size_t start = 0;
   while (true) {
     const auto comma = line.find(',', start);
-    fields.push_back(trim(line.substr(start, comma == std::string_view::npos ? std::string_view::npos : comma - start)));
+    fields.push_back(
+        trim(line.substr(start, comma == std::string_view::npos ? std::string_view::npos : comma - start)));
     if (comma == std::string_view::npos) break;
     start = comma + 1;
   }
@@ -146,7 +147,10 @@ class RzGrid {
   // Reads a gas-field file (format above); throws RzGridError.
   static RzGrid read(const std::string& file) {
     std::ifstream in(file);
-    if (!in) throw RzGridError(file, 0, std::string("cannot open the gas-field file (expected a CSV file with the header ") + kRzHeader + ")");
+    if (!in)
+      throw RzGridError(
+          file, 0,
+          std::string("cannot open the gas-field file (expected a CSV file with the header ") + kRzHeader + ")");
     return parse(in, file);
   }
 
@@ -288,7 +292,8 @@ inline RzGrid RzGrid::parse(std::istream& in, const std::string& name) {
         for (const auto& n : names) s += (s.empty() ? "'" : ", '") + n + "'";
         return s;
       };
-      if (!missing.empty()) detail_text += "missing column" + std::string(missing.size() > 1 ? "s " : " ") + list(missing);
+      if (!missing.empty())
+        detail_text += "missing column" + std::string(missing.size() > 1 ? "s " : " ") + list(missing);
       if (!unknown.empty())
         detail_text += (detail_text.empty() ? "" : "; ") + std::string("unknown column") +
                        (unknown.size() > 1 ? "s " : " ") + list(unknown);
@@ -298,14 +303,15 @@ inline RzGrid RzGrid::parse(std::istream& in, const std::string& name) {
     throw RzGridError(name, line_no, std::string("expected the header line '") + kRzHeader + "', found " + why);
   }
   if (!have_header)
-    throw RzGridError(name, line_no + 1, std::string("expected the header line '") + kRzHeader + "', found the end of the file");
+    throw RzGridError(name, line_no + 1,
+                      std::string("expected the header line '") + kRzHeader + "', found the end of the file");
 
   // Data rows: r fastest, then z.
   std::vector<double> r_nodes, z_nodes;
   std::vector<RzValues> values;
-  std::size_t nr = 0;        // known once the first z row is complete
-  std::size_t in_row = 0;    // points read of the current z row
-  double last_dz = 0.0;      // the latest z spacing (for the tolerance)
+  std::size_t nr = 0;      // known once the first z row is complete
+  std::size_t in_row = 0;  // points read of the current z row
+  double last_dz = 0.0;    // the latest z spacing (for the tolerance)
   std::size_t blank_line = 0;
   auto same = [](double a, double b, double scale) {
     return std::fabs(a - b) <= kCoordinateTolerance * std::max({std::fabs(a), std::fabs(b), scale});
@@ -318,21 +324,26 @@ inline RzGrid RzGrid::parse(std::istream& in, const std::string& name) {
       continue;
     }
     if (blank_line != 0)
-      throw RzGridError(name, blank_line, "expected a data row, found an empty line (empty lines may only end the file)");
+      throw RzGridError(name, blank_line,
+                        "expected a data row, found an empty line (empty lines may only end the file)");
     if (line.front() == '#')
-      throw RzGridError(name, line_no, "expected a data row, found a comment line (comments may only precede the header)");
+      throw RzGridError(name, line_no,
+                        "expected a data row, found a comment line (comments may only precede the header)");
     const auto fields = detail::split_commas(line);
     if (fields.size() != static_cast<std::size_t>(kRzColumnCount))
-      throw RzGridError(name, line_no, std::string("expected 7 comma-separated numbers (") + kRzHeader + "), found " +
-                                           std::to_string(fields.size()) + " field" + (fields.size() == 1 ? "" : "s"));
+      throw RzGridError(name, line_no,
+                        std::string("expected 7 comma-separated numbers (") + kRzHeader + "), found " +
+                            std::to_string(fields.size()) + " field" + (fields.size() == 1 ? "" : "s"));
     double v[kRzColumnCount];
     for (int k = 0; k < kRzColumnCount; ++k) {
       if (!detail::parse_number(fields[k], &v[k]))
-        throw RzGridError(name, line_no, std::string("column '") + kRzColumns[k] + "': expected a number, found '" +
-                                             std::string(fields[k]) + "'");
+        throw RzGridError(
+            name, line_no,
+            std::string("column '") + kRzColumns[k] + "': expected a number, found '" + std::string(fields[k]) + "'");
       if (!std::isfinite(v[k]))
-        throw RzGridError(name, line_no, std::string("column '") + kRzColumns[k] +
-                                             "': expected a finite number, found '" + std::string(fields[k]) + "'");
+        throw RzGridError(name, line_no,
+                          std::string("column '") + kRzColumns[k] + "': expected a finite number, found '" +
+                              std::string(fields[k]) + "'");
     }
     const double r = v[0], z = v[1];
     if (r < 0.0)
@@ -345,23 +356,26 @@ inline RzGrid RzGrid::parse(std::istream& in, const std::string& name) {
       // Still in the first z row: r increases until z advances.
       if (same(z, z_nodes.back(), 0.0)) {
         if (!(r > r_nodes.back()))
-          throw RzGridError(name, line_no, "expected r > " + number_text(r_nodes.back()) +
-                                               " (r increases strictly along a row of the grid, at z = " +
-                                               number_text(z_nodes.back()) + "), found r = " + number_text(r));
+          throw RzGridError(name, line_no,
+                            "expected r > " + number_text(r_nodes.back()) +
+                                " (r increases strictly along a row of the grid, at z = " +
+                                number_text(z_nodes.back()) + "), found r = " + number_text(r));
         r_nodes.push_back(r);
         ++in_row;
       } else {
         if (!(z > z_nodes.back()))
-          throw RzGridError(name, line_no, "expected z = " + number_text(z_nodes.back()) + " (the same row) or z > " +
-                                               number_text(z_nodes.back()) + " (the next row; z increases strictly), found z = " +
-                                               number_text(z));
+          throw RzGridError(name, line_no,
+                            "expected z = " + number_text(z_nodes.back()) + " (the same row) or z > " +
+                                number_text(z_nodes.back()) +
+                                " (the next row; z increases strictly), found z = " + number_text(z));
         nr = r_nodes.size();
         if (nr < 2)
-          throw RzGridError(name, line_no, "expected at least 2 points (distinct r) in the first row of the grid, found 1");
+          throw RzGridError(name, line_no,
+                            "expected at least 2 points (distinct r) in the first row of the grid, found 1");
         if (!same(r, r_nodes.front(), r_nodes.back() - r_nodes.front()))
-          throw RzGridError(name, line_no, "expected r = " + number_text(r_nodes.front()) +
-                                               " (a new row of the grid, at z = " + number_text(z) +
-                                               ", starts at the first r), found r = " + number_text(r));
+          throw RzGridError(name, line_no,
+                            "expected r = " + number_text(r_nodes.front()) + " (a new row of the grid, at z = " +
+                                number_text(z) + ", starts at the first r), found r = " + number_text(r));
         last_dz = z - z_nodes.back();
         z_nodes.push_back(z);
         in_row = 1;
@@ -370,22 +384,23 @@ inline RzGrid RzGrid::parse(std::istream& in, const std::string& name) {
       const double r_span = r_nodes.back() - r_nodes.front();
       if (in_row == nr) {  // a new z row
         if (!(z > z_nodes.back()) || same(z, z_nodes.back(), last_dz))
-          throw RzGridError(name, line_no, "expected z > " + number_text(z_nodes.back()) +
-                                               " (row " + std::to_string(z_nodes.size()) + " of the grid is complete with " +
-                                               std::to_string(nr) + " points; z increases strictly), found z = " +
-                                               number_text(z));
+          throw RzGridError(name, line_no,
+                            "expected z > " + number_text(z_nodes.back()) + " (row " + std::to_string(z_nodes.size()) +
+                                " of the grid is complete with " + std::to_string(nr) +
+                                " points; z increases strictly), found z = " + number_text(z));
         last_dz = z - z_nodes.back();
         z_nodes.push_back(z);
         in_row = 0;
       } else if (!same(z, z_nodes.back(), last_dz)) {
-        throw RzGridError(name, line_no, "expected z = " + number_text(z_nodes.back()) + " (point " +
-                                             std::to_string(in_row + 1) + " of " + std::to_string(nr) +
-                                             " of the row at that z), found z = " + number_text(z));
+        throw RzGridError(name, line_no,
+                          "expected z = " + number_text(z_nodes.back()) + " (point " + std::to_string(in_row + 1) +
+                              " of " + std::to_string(nr) + " of the row at that z), found z = " + number_text(z));
       }
       if (!same(r, r_nodes[in_row], r_span))
-        throw RzGridError(name, line_no, "expected r = " + number_text(r_nodes[in_row]) + " (point " +
-                                             std::to_string(in_row + 1) + " of " + std::to_string(nr) +
-                                             " of the grid's rows; r varies fastest), found r = " + number_text(r));
+        throw RzGridError(name, line_no,
+                          "expected r = " + number_text(r_nodes[in_row]) + " (point " + std::to_string(in_row + 1) +
+                              " of " + std::to_string(nr) +
+                              " of the grid's rows; r varies fastest), found r = " + number_text(r));
       ++in_row;
     }
     values.push_back({v[2], v[3], v[4], v[5], v[6]});
@@ -394,12 +409,14 @@ inline RzGrid RzGrid::parse(std::istream& in, const std::string& name) {
   if (values.empty())
     throw RzGridError(name, end_line, "expected data rows after the header, found the end of the file");
   if (nr == 0)
-    throw RzGridError(name, end_line, "expected at least 2 rows of the grid (distinct z), found the end of the file after 1 (z = " +
-                                          number_text(z_nodes.front()) + ")");
+    throw RzGridError(name, end_line,
+                      "expected at least 2 rows of the grid (distinct z), found the end of the file after 1 (z = " +
+                          number_text(z_nodes.front()) + ")");
   if (in_row != nr)
-    throw RzGridError(name, end_line, "expected " + std::to_string(nr) + " points in the last row of the grid (z = " +
-                                          number_text(z_nodes.back()) + "), found the end of the file after " +
-                                          std::to_string(in_row) + " (truncated file?)");
+    throw RzGridError(name, end_line,
+                      "expected " + std::to_string(nr) +
+                          " points in the last row of the grid (z = " + number_text(z_nodes.back()) +
+                          "), found the end of the file after " + std::to_string(in_row) + " (truncated file?)");
   return RzGrid(std::move(r_nodes), std::move(z_nodes), std::move(values), std::move(comments));
 }
 

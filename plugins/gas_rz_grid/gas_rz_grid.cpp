@@ -49,9 +49,7 @@ class GasRzGrid final : public granula::Plugin {
               g.case_hash().empty() ? std::string() : ", case_hash " + g.case_hash());
   }
 
-  void declare(granula::Declarations& d) override {
-    clamped_id_ = d.observable("gas_samples_clamped", "1");
-  }
+  void declare(granula::Declarations& d) override { clamped_id_ = d.observable("gas_samples_clamped", "1"); }
 
   void sample_gas(const Vec3* positions, std::size_t n, granula::GasSample* out) const override {
     field_->sample(positions, n, out);

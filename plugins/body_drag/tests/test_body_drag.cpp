@@ -57,8 +57,11 @@ double drag_acceleration(double w, double r, double rho_p, double rho_g, double 
 
 json gas_uniform(const Vec3& u, const Vec3& grad_p, double rho_g, double eta) {
   return {{"plugin", "gas.uniform"},
-          {"params", {{"velocity", {u.x, u.y, u.z}}, {"pressure_gradient", {grad_p.x, grad_p.y, grad_p.z}},
-                      {"density", rho_g}, {"viscosity", eta}}}};
+          {"params",
+           {{"velocity", {u.x, u.y, u.z}},
+            {"pressure_gradient", {grad_p.x, grad_p.y, grad_p.z}},
+            {"density", rho_g},
+            {"viscosity", eta}}}};
 }
 
 json drag(bool pressure_gradient = true) {
@@ -181,10 +184,10 @@ TEST(BodyDrag, ParticleReleasedInAStreamFollowsTheDragLaw) {
   const Vec3 dir{0.6, 0.0, 0.8};
   const std::uint64_t steps = 4000;  // 0.4 s, 4.7 relaxation times at Re_0
   const auto scratch = granula::test::scratch_dir("stream");
-  auto sim = granula::test::build(
-      one_sphere(scratch, r, rho_p, dt, steps, 10.0,
-                 json::array({gas_uniform(speed * dir, {}, kAirDensity, kAirViscosity), drag()})),
-      scratch);
+  auto sim =
+      granula::test::build(one_sphere(scratch, r, rho_p, dt, steps, 10.0,
+                                      json::array({gas_uniform(speed * dir, {}, kAirDensity, kAirViscosity), drag()})),
+                           scratch);
   auto rhs = [&](double v) { return drag_acceleration(speed - v, r, rho_p, kAirDensity, kAirViscosity); };
   double v_ref = 0.0, max_error = 0.0;
   const int sub = 20;
@@ -192,7 +195,8 @@ TEST(BodyDrag, ParticleReleasedInAStreamFollowsTheDragLaw) {
   while (sim->step_index() < steps) {
     sim->step();
     for (int k = 0; k < sub; ++k) {
-      const double k1 = rhs(v_ref), k2 = rhs(v_ref + 0.5 * h * k1), k3 = rhs(v_ref + 0.5 * h * k2), k4 = rhs(v_ref + h * k3);
+      const double k1 = rhs(v_ref), k2 = rhs(v_ref + 0.5 * h * k1), k3 = rhs(v_ref + 0.5 * h * k2),
+                   k4 = rhs(v_ref + h * k3);
       v_ref += h / 6.0 * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
     }
     const Vec3 v = sim->store().velocity[0];
@@ -214,9 +218,9 @@ TEST(BodyDrag, StokesRegimeFollowsTheClosedForm) {
   const Vec3 u{0.06, -0.08, 0.0};
   const std::uint64_t steps = 5000;
   const auto scratch = granula::test::scratch_dir("stokes_stream");
-  auto sim = granula::test::build(
-      one_sphere(scratch, r, rho_p, dt, steps, 1.0, json::array({gas_uniform(u, {}, kAirDensity, kAirViscosity), drag()})),
-      scratch);
+  auto sim = granula::test::build(one_sphere(scratch, r, rho_p, dt, steps, 1.0,
+                                             json::array({gas_uniform(u, {}, kAirDensity, kAirViscosity), drag()})),
+                                  scratch);
   double max_error = 0.0;
   while (sim->step_index() < steps) {
     sim->step();
@@ -236,9 +240,10 @@ TEST(BodyDrag, PressureGradientAcceleratesAtMinusVolumeGradOverMass) {
   const Vec3 grad_p{300.0, -120.0, 2500.0};
   for (bool on : {true, false}) {
     const auto dir = granula::test::scratch_dir(on ? "on" : "off");
-    auto sim = granula::test::build(
-        one_sphere(dir, r, rho_p, dt, 100, 1.0, json::array({gas_uniform({}, grad_p, kAirDensity, kAirViscosity), drag(on)})),
-        dir);
+    auto sim =
+        granula::test::build(one_sphere(dir, r, rho_p, dt, 100, 1.0,
+                                        json::array({gas_uniform({}, grad_p, kAirDensity, kAirViscosity), drag(on)})),
+                             dir);
     while (sim->step_index() < 100) sim->step();
     const Vec3 v = sim->store().velocity[0];
     const Vec3 expected = on ? (-sim->time() / rho_p) * grad_p : Vec3{};
@@ -262,10 +267,10 @@ TEST(BodyDrag, ActsOnTheListedSpeciesOnlyAndReportsTheMeanForce) {
   granula::test::write_particles_csv(dir / "b.csv", {{{0.05, 0.0, 0.0}, {}, {}, r}});
   json doc = granula::test::pellet_scene(dt, 10);
   doc["materials"] = json::array({{{"name", "pellet"}, {"density", 2922.0}}});  // no contact: no elastic data
-  doc["species"] = json::array({{{"name", "a"}, {"material", "pellet"}, {"radius", r}},
-                                {{"name", "b"}, {"material", "pellet"}, {"radius", r}}});
-  doc["particles"] = json::array({{{"type", "csv"}, {"file", "a.csv"}, {"species", "a"}},
-                                  {{"type", "csv"}, {"file", "b.csv"}, {"species", "b"}}});
+  doc["species"] = json::array(
+      {{{"name", "a"}, {"material", "pellet"}, {"radius", r}}, {{"name", "b"}, {"material", "pellet"}, {"radius", r}}});
+  doc["particles"] = json::array(
+      {{{"type", "csv"}, {"file", "a.csv"}, {"species", "a"}}, {{"type", "csv"}, {"file", "b.csv"}, {"species", "b"}}});
   json d = drag();
   d["params"]["species"] = {"a"};
   doc["pipeline"] = json::array({gas_uniform({1.0, 0.0, 0.0}, {}, kAirDensity, kAirViscosity), d});
@@ -290,7 +295,8 @@ TEST(BodyDrag, BadInputIsRefused) {
   auto config = [&](const json& drag_params) {
     json doc = one_sphere(dir, 2.1e-3, 2922.0, 1e-5, 10, 1.0,
                           json::array({gas_uniform({}, {}, kAirDensity, kAirViscosity),
-                                       {{"plugin", "body.drag"}, {"params", drag_params}}, gravity()}));
+                                       {{"plugin", "body.drag"}, {"params", drag_params}},
+                                       gravity()}));
     return doc;
   };
   auto refused = [&](const json& params, const std::string& pointer) {
@@ -301,8 +307,8 @@ TEST(BodyDrag, BadInputIsRefused) {
       EXPECT_NE(std::string(e.what()).find(pointer), std::string::npos) << e.what();
     }
   };
-  refused({{"gass", "gas.uniform"}}, "/pipeline/1/params/gass");   // unknown key (and gas missing)
-  refused(json::object(), "/pipeline/1/params");                    // gas is required
+  refused({{"gass", "gas.uniform"}}, "/pipeline/1/params/gass");  // unknown key (and gas missing)
+  refused(json::object(), "/pipeline/1/params");                  // gas is required
   refused({{"gas", ""}}, "/pipeline/1/params/gas");
   refused({{"gas", "gas.uniform"}, {"correlation", "di_felice"}}, "/pipeline/1/params/correlation");
   refused({{"gas", "gas.uniform"}, {"pressure_gradient", 1}}, "/pipeline/1/params/pressure_gradient");

@@ -13,8 +13,8 @@ namespace granula::gas::testing {
 
 using FieldFunction = std::function<RzValues(double r, double z)>;
 
-inline void write_rz_field(const std::filesystem::path& file, const std::vector<double>& r, const std::vector<double>& z,
-                           const FieldFunction& f, const std::string& preamble = "") {
+inline void write_rz_field(const std::filesystem::path& file, const std::vector<double>& r,
+                           const std::vector<double>& z, const FieldFunction& f, const std::string& preamble = "") {
   std::ofstream out(file);
   out.precision(17);
   out << preamble << kRzHeader << '\n';

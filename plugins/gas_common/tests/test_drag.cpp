@@ -37,8 +37,8 @@ TEST(GasDrag, ReynoldsNumberIsEq4) {
 TEST(GasDrag, DragCoefficientFollowsTable1InEachRegime) {
   // Chosen Re in each row and on both sides of each switch; the header computes
   // C_D as (C_D Re) / Re, one rounding more than the printed form: 1e-14 relative.
-  for (double re : {1e-6, 0.01, 0.1, 0.2, 0.25, 0.2500001, 0.5, 1.0, 10.0, 100.0, 500.0, 999.0, 1000.0, 1000.0001,
-                    2000.0, 1e5}) {
+  for (double re :
+       {1e-6, 0.01, 0.1, 0.2, 0.25, 0.2500001, 0.5, 1.0, 10.0, 100.0, 500.0, 999.0, 1000.0, 1000.0001, 2000.0, 1e5}) {
     EXPECT_NEAR(gas::drag_coefficient(kSN, re), table1(re), 1e-14 * table1(re)) << "Re = " << re;
     EXPECT_NEAR(gas::drag_coefficient_times_re(kSN, re), table1(re) * re, 1e-14 * table1(re) * re) << "Re = " << re;
   }

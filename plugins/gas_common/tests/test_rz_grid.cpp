@@ -23,8 +23,9 @@ using gas::testing::write_text;
 
 // A bilinear field, each component its own a + b r + c z + d r z.
 RzValues bilinear(double r, double z) {
-  return {1.0 + 2.0 * r - 3.0 * z + 5.0 * r * z, -0.5 + 7.0 * r + 1.5 * z - 4.0 * r * z, 3.0 - r + 0.25 * z + 9.0 * r * z,
-          100.0 - 40.0 * r + 20.0 * z + 300.0 * r * z, -11.0 + 6.0 * r - 70.0 * z + 80.0 * r * z};
+  return {1.0 + 2.0 * r - 3.0 * z + 5.0 * r * z, -0.5 + 7.0 * r + 1.5 * z - 4.0 * r * z,
+          3.0 - r + 0.25 * z + 9.0 * r * z, 100.0 - 40.0 * r + 20.0 * z + 300.0 * r * z,
+          -11.0 + 6.0 * r - 70.0 * z + 80.0 * r * z};
 }
 
 // Expects read(file) to throw naming the file, `line` and the text `what`.
@@ -76,8 +77,9 @@ TEST(RzGrid, ReadsCommentsHeaderAndATensorGrid) {
 
 TEST(RzGrid, AcceptsWindowsLineEndsSpacesAndTrailingEmptyLines) {
   const auto dir = granula::test::scratch_dir("lenient");
-  write_text(dir / "f.csv", "r, z, u_r, u_theta, u_z, dp_dr, dp_dz\r\n0,0,0,0,1,0,2\r\n1, 0,0,0,1,0,2\r\n"
-                            "0,1,0,0,1,0,2\r\n+1,1,0,0,1e0,0,2\r\n\r\n\n");
+  write_text(dir / "f.csv",
+             "r, z, u_r, u_theta, u_z, dp_dr, dp_dz\r\n0,0,0,0,1,0,2\r\n1, 0,0,0,1,0,2\r\n"
+             "0,1,0,0,1,0,2\r\n+1,1,0,0,1e0,0,2\r\n\r\n\n");
   const gas::RzGrid g = gas::RzGrid::read((dir / "f.csv").string());
   EXPECT_EQ(g.nr(), 2u);
   EXPECT_EQ(g.nz(), 2u);
@@ -93,8 +95,10 @@ TEST(RzGrid, RefusesBadFilesNamingFileAndLine) {
   };
   // Missing column (header on line 2, after one comment).
   refused("missing_column.csv", "# meta\nr,z,u_r,u_z,dp_dr,dp_dz\n" + rows, 2,
-          "expected the header line 'r,z,u_r,u_theta,u_z,dp_dr,dp_dz', found 'r,z,u_r,u_z,dp_dr,dp_dz' (missing column 'u_theta')");
-  refused("unknown_column.csv", "r,z,u_r,u_theta,u_z,p,dp_dz\n" + rows, 1, "missing column 'dp_dr'; unknown column 'p'");
+          "expected the header line 'r,z,u_r,u_theta,u_z,dp_dr,dp_dz', found 'r,z,u_r,u_z,dp_dr,dp_dz' (missing column "
+          "'u_theta')");
+  refused("unknown_column.csv", "r,z,u_r,u_theta,u_z,p,dp_dz\n" + rows, 1,
+          "missing column 'dp_dr'; unknown column 'p'");
   refused("order.csv", "z,r,u_r,u_theta,u_z,dp_dr,dp_dz\n" + rows, 1, "(columns in another order or repeated)");
   refused("no_header.csv", rows, 1, "found the data row '0,0,1,2,3,4,5' (the header line is missing)");
   refused("empty.csv", "# only a comment\n", 2, "found the end of the file");
@@ -103,12 +107,15 @@ TEST(RzGrid, RefusesBadFilesNamingFileAndLine) {
   refused("short_row.csv", kHeader + "0,0,1,2,3,4,5\n0.1,0,1,2,3,4\n", 3,
           "expected 7 comma-separated numbers (r,z,u_r,u_theta,u_z,dp_dr,dp_dz), found 6 fields");
   refused("long_row.csv", kHeader + "0,0,1,2,3,4,5,6\n", 2, "found 8 fields");
-  refused("text.csv", kHeader + "0,0,1,2,3,4,5\n0.1,0,1,2,abc,4,5\n", 3, "column 'u_z': expected a number, found 'abc'");
+  refused("text.csv", kHeader + "0,0,1,2,3,4,5\n0.1,0,1,2,abc,4,5\n", 3,
+          "column 'u_z': expected a number, found 'abc'");
   refused("empty_field.csv", kHeader + "0,0,1,,3,4,5\n", 2, "column 'u_theta': expected a number, found ''");
   refused("trailing_text.csv", kHeader + "0,0,1,2,3,4,5x\n", 2, "column 'dp_dz': expected a number, found '5x'");
   refused("nan.csv", kHeader + "0,0,1,2,3,nan,5\n", 2, "column 'dp_dr': expected a finite number, found 'nan'");
-  refused("inf.csv", kHeader + "0,0,1,2,3,4,5\n0.1,0,inf,2,3,4,5\n", 3, "column 'u_r': expected a finite number, found 'inf'");
-  refused("negative_r.csv", kHeader + "-0.1,0,1,2,3,4,5\n", 2, "column 'r': expected a distance from the axis >= 0, found -0.1");
+  refused("inf.csv", kHeader + "0,0,1,2,3,4,5\n0.1,0,inf,2,3,4,5\n", 3,
+          "column 'u_r': expected a finite number, found 'inf'");
+  refused("negative_r.csv", kHeader + "-0.1,0,1,2,3,4,5\n", 2,
+          "column 'r': expected a distance from the axis >= 0, found -0.1");
   // Non-monotonic r: within the first row, and a later row off the grid's r.
   refused("r_down.csv", kHeader + "0,0,1,2,3,4,5\n0.2,0,1,2,3,4,5\n0.1,0,1,2,3,4,5\n", 4,
           "expected r > 0.2 (r increases strictly along a row of the grid, at z = 0), found r = 0.1");
@@ -128,11 +135,14 @@ TEST(RzGrid, RefusesBadFilesNamingFileAndLine) {
   // Truncated: the last row is short (reported at the end of the file).
   refused("truncated.csv", kHeader + "0,0,1,2,3,4,5\n0.1,0,1,2,3,4,5\n0.2,0,1,2,3,4,5\n0,1,1,2,3,4,5\n", 6,
           "expected 3 points in the last row of the grid (z = 1), found the end of the file after 1 (truncated file?)");
-  refused("one_row.csv", kHeader + "0,0,1,2,3,4,5\n0.1,0,1,2,3,4,5\n", 4, "expected at least 2 rows of the grid (distinct z)");
+  refused("one_row.csv", kHeader + "0,0,1,2,3,4,5\n0.1,0,1,2,3,4,5\n", 4,
+          "expected at least 2 rows of the grid (distinct z)");
   refused("one_column.csv", kHeader + "0,0,1,2,3,4,5\n0,1,1,2,3,4,5\n", 3, "expected at least 2 points (distinct r)");
   // Empty and comment lines inside the data.
-  refused("blank_inside.csv", kHeader + "0,0,1,2,3,4,5\n\n0.1,0,1,2,3,4,5\n", 3, "expected a data row, found an empty line");
-  refused("comment_inside.csv", kHeader + "0,0,1,2,3,4,5\n# late\n", 3, "found a comment line (comments may only precede the header)");
+  refused("blank_inside.csv", kHeader + "0,0,1,2,3,4,5\n\n0.1,0,1,2,3,4,5\n", 3,
+          "expected a data row, found an empty line");
+  refused("comment_inside.csv", kHeader + "0,0,1,2,3,4,5\n# late\n", 3,
+          "found a comment line (comments may only precede the header)");
   // No file at all.
   expect_refused(dir / "absent.csv", 0, "cannot open the gas-field file");
 }
@@ -142,8 +152,9 @@ TEST(RzGrid, BilinearInterpolationIsExactForABilinearField) {
   // times (the bucket table's scan): a bilinear field is reproduced to
   // round-off (1e-12 absolute on values of order 100) anywhere inside, and
   // exactly at the nodes.
-  const std::vector<std::vector<double>> r_sets{
-      {0.01, 0.03, 0.04, 0.08, 0.135}, {0.0, 0.025, 0.05, 0.075, 0.1}, {0.02, 0.02001, 0.0201, 0.021, 0.1, 0.1001, 0.2}};
+  const std::vector<std::vector<double>> r_sets{{0.01, 0.03, 0.04, 0.08, 0.135},
+                                                {0.0, 0.025, 0.05, 0.075, 0.1},
+                                                {0.02, 0.02001, 0.0201, 0.021, 0.1, 0.1001, 0.2}};
   const std::vector<std::vector<double>> z_sets{
       {-0.02, 0.0, 0.05, 0.07, 0.3}, {0.0, 0.1, 0.2, 0.3}, {0.0, 1e-5, 1e-4, 0.3, 0.30001, 0.5}};
   for (int k = 0; k < 3; ++k) {
@@ -196,7 +207,7 @@ TEST(RzGrid, RotatesIntoXYZAboutTheAxis) {
     const auto frame = gas::AxisFrame::make({}, {0.0, 0.0, 1.0});
     Vec3 u, gp;
     ASSERT_TRUE(gas::sample_axisymmetric(g, frame, {0.0, 0.1, 0.3}, &u, &gp));  // on +y
-    EXPECT_NEAR(u.x, -2.0, 1e-14);  // e_theta = z x y = -x
+    EXPECT_NEAR(u.x, -2.0, 1e-14);                                              // e_theta = z x y = -x
     EXPECT_NEAR(u.y, 0.0, 1e-14);
     EXPECT_NEAR(u.z, 0.0, 1e-14);
   }

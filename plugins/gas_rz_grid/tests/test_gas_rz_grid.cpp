@@ -32,9 +32,7 @@ const std::string kFolder = std::string(GRANULA_SOURCE_DIR) + "/plugins/gas_rz_g
 const std::vector<double> kR{0.0, 0.05, 0.1, 0.15}, kZ{0.0, 0.1, 0.25};
 
 // A swirling, rising field with a pressure gradient; every node different.
-RzValues field(double r, double z) {
-  return {0.5 * r, 3.0 + 10.0 * r + z, 1.0 + z, -20.0 * r, -11.58 + 4.0 * z};
-}
+RzValues field(double r, double z) { return {0.5 * r, 3.0 + 10.0 * r + z, 1.0 + z, -20.0 * r, -11.58 + 4.0 * z}; }
 
 std::filesystem::path write_field(const std::filesystem::path& dir) {
   const auto file = dir / "field.csv";
@@ -54,16 +52,17 @@ TEST(GasRzGrid, NodeValuesAreTheFilesAndClampedSamplesAreCounted) {
   // An axis along +y through (0, 2, 0): the file's (r, z) = (0.1, 0.25) lies at
   // (0, 2.25, 0) + 0.1 e_r; with e_r = +z there, e_theta = y x z = +x. (The
   // offsets from the origin are exact in binary, so the point is the node.)
-  const json params = gt::with_defaults(schema, {{"file", file.string()}, {"axis_origin", {0.0, 2.0, 0.0}}, {"axis", {0.0, 2.0, 0.0}}});
+  const json params =
+      gt::with_defaults(schema, {{"file", file.string()}, {"axis_origin", {0.0, 2.0, 0.0}}, {"axis", {0.0, 2.0, 0.0}}});
   gt::PluginPtr gas(gt::create_instance(*plugin.descriptor, params), gt::PluginDeleter{plugin.descriptor});
   gt::FakeDeclarations decl;
   gas->declare(decl);
   ASSERT_EQ(decl.observables.size(), 1u);
   EXPECT_EQ(decl.observables[0], "gas_samples_clamped");
-  const std::vector<Vec3> x{{0.0, 2.25, 0.1},   // node (0.1, 0.25), inside
-                            {0.0, 2.0, 0.15},   // node (0.15, 0), inside
-                            {0.0, 1.9, 0.0},    // z = -0.1: below the grid
-                            {0.3, 2.1, 0.0}};   // r = 0.3: beyond it
+  const std::vector<Vec3> x{{0.0, 2.25, 0.1},  // node (0.1, 0.25), inside
+                            {0.0, 2.0, 0.15},  // node (0.15, 0), inside
+                            {0.0, 1.9, 0.0},   // z = -0.1: below the grid
+                            {0.3, 2.1, 0.0}};  // r = 0.3: beyond it
   std::vector<granula::GasSample> out(x.size());
   gas->sample_gas(x.data(), x.size(), out.data());
   // At a node the sample is the file's value exactly (rotation by unit vectors
@@ -111,8 +110,9 @@ TEST(GasRzGrid, DrivesBodyDragThroughTheKernelLoop) {
   doc["domain"] = {{"min", {-1, -1, -1}}, {"max", {1, 1, 1}}};
   doc["materials"] = json::array({{{"name", "pellet"}, {"density", rho_p}}});
   doc["particles"] = json::array({{{"type", "csv"}, {"file", "p.csv"}, {"species", "p"}}});
-  doc["pipeline"] = json::array({{{"plugin", "gas.rz_grid"}, {"name", "air"}, {"params", {{"file", file.string()}}}},
-                                 {{"plugin", "body.drag"}, {"params", {{"gas", "air"}, {"pressure_gradient", false}}}}});
+  doc["pipeline"] =
+      json::array({{{"plugin", "gas.rz_grid"}, {"name", "air"}, {"params", {{"file", file.string()}}}},
+                   {{"plugin", "body.drag"}, {"params", {{"gas", "air"}, {"pressure_gradient", false}}}}});
   auto sim = granula::test::build(doc, dir);
   EXPECT_EQ(granula::test::observable(*sim, "gas_samples_clamped"), 1.0);
   sim->step();
@@ -137,8 +137,9 @@ TEST(GasRzGrid, RelativePathIsTakenFromTheWorkingDirectory) {
   std::filesystem::current_path(dir);  // each test case runs in its own process under CTest
   const gt::LoadedPlugin plugin = load();
   const json schema = json::parse(plugin.descriptor->schema_json);
-  EXPECT_NO_THROW(gt::PluginPtr(gt::create_instance(*plugin.descriptor, gt::with_defaults(schema, {{"file", "field.csv"}})),
-                                gt::PluginDeleter{plugin.descriptor}));
+  EXPECT_NO_THROW(
+      gt::PluginPtr(gt::create_instance(*plugin.descriptor, gt::with_defaults(schema, {{"file", "field.csv"}})),
+                    gt::PluginDeleter{plugin.descriptor}));
   std::filesystem::current_path(previous);
 }
 
@@ -175,7 +176,8 @@ TEST(GasRzGrid, BadInputIsRefused) {
       EXPECT_NE(message.find(what), std::string::npos) << message;
     }
   };
-  granula::gas::testing::write_text(dir / "text.csv", "r,z,u_r,u_theta,u_z,dp_dr,dp_dz\n0,0,1,2,3,4,5\n0.1,0,1,2,3,x,5\n");
+  granula::gas::testing::write_text(dir / "text.csv",
+                                    "r,z,u_r,u_theta,u_z,dp_dr,dp_dz\n0,0,1,2,3,4,5\n0.1,0,1,2,3,x,5\n");
   refused_file(dir / "text.csv", (dir / "text.csv").string() + ":3: column 'dp_dr': expected a number, found 'x'");
   granula::gas::testing::write_text(dir / "header.csv", "r,z,u_r,u_theta,u_z,dp_dr\n");
   refused_file(dir / "header.csv", (dir / "header.csv").string() + ":1: expected the header line");
