@@ -114,12 +114,12 @@ inline double gap_mean_axial_velocity(const Plugin& gas, double z, double phi) {
 //  - the gas leaves the 3 mm gap upwards at about the paper's 27 m/s. The case
 //    imposes the plenum's flow (0.0707 m^3/s, 27.7 m/s mean in the gap channel
 //    by continuity); what is checked is the exported, interpolated field just
-//    above the gap's mouth. 30 % allows for what lowers it there: cellPoint
-//    interpolation takes the profile towards the walls across the gap's three
-//    1 mm cells (about -9 % on the coarse mesh), and the coarse mesh itself
-//    (OPENFOAM.md: 1.2 m/s RMS against a 2x finer one). It still fails a jet
-//    going down, a flow lost or multiplied by the wedge-to-circle factor (72),
-//    or a gap twice as wide (half the speed).
+//    above the gap's mouth (26.4 m/s at z = 1 mm on the coarse mesh). 30 %
+//    allows for what moves it there: cellPoint interpolation takes the profile
+//    towards the walls across the gap's three 1 mm cells (-5 to -9 %), and the
+//    mesh (a 2x finer one moves the mean at z = 0 by 1.5 m/s, 6 %). It still
+//    fails a jet going down, a flow lost or multiplied by the wedge-to-circle
+//    factor (72), or a gap twice as wide (half the speed).
 //  - just above the rotor the gas swirls in the rotor's sense (counterclockwise
 //    about +z), slower than the disc below it, and the same at every angle.
 inline void expect_rotor_field_physics(const Plugin& gas) {
