@@ -7,11 +7,10 @@
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
+#include <granula/granula.hpp>
 #include <memory>
 #include <string>
 #include <vector>
-
-#include <granula/granula.hpp>
 
 #include "case_cache.hpp"
 #include "gas_common/rz_field.hpp"
@@ -136,8 +135,8 @@ class GasOpenFoam final : public granula::Plugin {
     if (!recorded) return;
     if (std::fabs(*recorded - value) > 1e-6 * std::fabs(*recorded))
       throw std::runtime_error(std::string("params/") + key + " is " + number_text(value) + " " + unit +
-                               ", but the case computed its field with " + number_text(*recorded) + " " + unit +
-                               " (" + field_file_.string() +
+                               ", but the case computed its field with " + number_text(*recorded) + " " + unit + " (" +
+                               field_file_.string() +
                                "): set the same value, or change the case's constant/transportProperties");
   }
 

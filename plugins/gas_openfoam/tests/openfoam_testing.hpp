@@ -92,7 +92,7 @@ class ScopedEnv {
 // The rotor granulator (PHYSICS.md "Apparatus geometry") as the case builds it.
 inline constexpr double kRotorRadius = 0.134, kWallRadius = 0.137;
 inline constexpr double kOmega = 300.0 * 2.0 * std::numbers::pi / 60.0;  // rad/s about +z
-inline constexpr double kPaperGapSpeed = 27.0;                            // m/s, Section 3.2
+inline constexpr double kPaperGapSpeed = 27.0;                           // m/s, Section 3.2
 
 // Area-weighted mean axial velocity across the annular gap at height z
 // (trapezoid rule in r dr over 61 radii), sampled through the plugin at angle phi.

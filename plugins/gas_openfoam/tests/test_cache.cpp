@@ -32,7 +32,10 @@ using nlohmann::json;
 void write_small_field(const fs::path& file, const std::string& preamble) {
   granula::gas::testing::write_rz_field(
       file, {0.0, 0.1, 0.2}, {0.0, 0.4},
-      [](double r, double z) { return RzValues{r, 2.0 * r, 3.0 + z, -r, -1.0}; }, preamble);
+      [](double r, double z) {
+        return RzValues{r, 2.0 * r, 3.0 + z, -r, -1.0};
+      },
+      preamble);
 }
 
 // A PATH holding only `dir` (made, empty): no simpleFoam, not even the real one.
@@ -124,10 +127,11 @@ TEST(GasOpenFoamCache, AMatchingCachedFieldIsServedWithoutRunningAnything) {
   // Running anything would show: the script leaves a mark, and OpenFOAM is not on PATH.
   oft::write_text(dir / "script.sh", "#!/bin/sh\ntouch '" + (dir / "ran").string() + "'\nexit 1\n", true);
   oft::ScopedEnv path("PATH", bare_path(dir / "bin"));
-  auto sim = granula::test::build(
-      oft::scene({{"case", (dir / "case").string()}, {"field_file", (dir / "field.csv").string()},
-                  {"script", (dir / "script.sh").string()}, {"axis_origin", {0.0, 0.0, 0.1}}}),
-      dir);
+  auto sim = granula::test::build(oft::scene({{"case", (dir / "case").string()},
+                                              {"field_file", (dir / "field.csv").string()},
+                                              {"script", (dir / "script.sh").string()},
+                                              {"axis_origin", {0.0, 0.0, 0.1}}}),
+                                  dir);
   EXPECT_FALSE(fs::exists(dir / "ran"));
   EXPECT_FALSE(fs::exists(dir / "field.csv.log"));
   // At x = (0, 0.1, 0.3): r = 0.1 on +y, z = 0.2 above the origin; e_r = +y, e_theta = -x.
@@ -176,12 +180,16 @@ TEST(GasOpenFoamCache, AStaleFieldIsRecomputedByTheScriptOnceThenReused) {
   oft::write_text(dir / "script.sh",
                   "#!/bin/sh\n"
                   "echo \"fake export: $*\"\n"
-                  "echo run >> '" + runs.string() + "'\n"
-                  "cat > \"$1\" <<EOF\n# case_hash: " + hash + "\n" + granula::gas::kRzHeader +
+                  "echo run >> '" +
+                      runs.string() +
+                      "'\n"
+                      "cat > \"$1\" <<EOF\n# case_hash: " +
+                      hash + "\n" + granula::gas::kRzHeader +
                       "\n0,0,0,0,5,0,0\n1,0,0,0,5,0,0\n0,1,0,0,5,0,0\n1,1,0,0,5,0,0\nEOF\n",
                   true);
   oft::ScopedEnv path("PATH", fake_openfoam_path(dir / "bin"));
-  const json params = {{"case", (dir / "case").string()}, {"field_file", (dir / "out" / "field.csv").string()},
+  const json params = {{"case", (dir / "case").string()},
+                       {"field_file", (dir / "out" / "field.csv").string()},
                        {"script", (dir / "script.sh").string()}};
   {
     auto sim = granula::test::build(oft::scene(params), dir);
@@ -210,18 +218,18 @@ TEST(GasOpenFoamCache, AFailingScriptIsReportedWithTheEndOfItsLog) {
   oft::copy_case(oft::rotor_case(), dir / "case");
   oft::write_text(dir / "script.sh", "#!/bin/sh\necho 'simpleFoam did not converge' >&2\nexit 3\n", true);
   oft::ScopedEnv path("PATH", fake_openfoam_path(dir / "bin"));
-  const std::string message =
-      build_error({{"case", (dir / "case").string()}, {"field_file", (dir / "field.csv").string()},
-                   {"script", (dir / "script.sh").string()}},
-                  dir);
+  const std::string message = build_error({{"case", (dir / "case").string()},
+                                           {"field_file", (dir / "field.csv").string()},
+                                           {"script", (dir / "script.sh").string()}},
+                                          dir);
   EXPECT_NE(message.find("failed (exit status 3)"), std::string::npos) << message;
   EXPECT_NE(message.find("simpleFoam did not converge"), std::string::npos) << message;
   EXPECT_NE(message.find((dir / "field.csv.log").string()), std::string::npos) << message;
 
-  const std::string missing =
-      build_error({{"case", (dir / "case").string()}, {"field_file", (dir / "field.csv").string()},
-                   {"script", (dir / "nothing.sh").string()}},
-                  dir);
+  const std::string missing = build_error({{"case", (dir / "case").string()},
+                                           {"field_file", (dir / "field.csv").string()},
+                                           {"script", (dir / "nothing.sh").string()}},
+                                          dir);
   EXPECT_NE(missing.find("missing or not executable"), std::string::npos) << missing;
 }
 

@@ -5,8 +5,8 @@
 // the committed export, and a second set-up served from the cache.
 #include <gtest/gtest.h>
 
-#include <chrono>
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -61,8 +61,8 @@ TEST(GasOpenFoamRun, TheRotorCaseEndToEndThenFromTheCache) {
   for (std::size_t j = 0; j < fresh.nz(); ++j)
     for (std::size_t i = 0; i < fresh.nr(); ++i) {
       const auto &a = fresh.at(i, j), &b = committed.at(i, j);
-      worst_u = std::max(
-          {worst_u, std::fabs(a.u_r - b.u_r), std::fabs(a.u_theta - b.u_theta), std::fabs(a.u_z - b.u_z)});
+      worst_u =
+          std::max({worst_u, std::fabs(a.u_r - b.u_r), std::fabs(a.u_theta - b.u_theta), std::fabs(a.u_z - b.u_z)});
       worst_dp = std::max({worst_dp, std::fabs(a.dp_dr - b.dp_dr), std::fabs(a.dp_dz - b.dp_dz)});
     }
   std::printf("[ gas.openfoam ] fresh vs committed field: %.3g m/s, %.3g Pa/m at most\n", worst_u, worst_dp);
