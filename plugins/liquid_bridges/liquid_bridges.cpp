@@ -12,12 +12,14 @@
 #include <cmath>
 #include <limits>
 #include <numbers>
+#include <optional>
 #include <stdexcept>
 #include <string>
 
 #include "liquid_bridges/bridge_lifecycle.hpp"
 #include "liquid_bridges/bridge_state.hpp"
 #include "liquid_common/film.hpp"
+#include "liquid_common/liquid_params.hpp"
 
 namespace {
 
@@ -38,10 +40,12 @@ class LiquidBridges final : public Plugin {
  public:
   explicit LiquidBridges(const CreateArgs& args) : log_(args.log) {
     const auto p = parse_params(args);
-    theta_ = param<double>(p, "contact_angle") * std::numbers::pi / 180.0;
+    // The contact angle: params "liquid" names a /liquids entry (read in
+    // setup()), or params "contact_angle" gives it; exactly one of the two.
+    liquid_name_ = liquid_name(p, {"contact_angle"});
+    if (!liquid_name_) contact_angle_degrees_ = param<double>(p, "contact_angle");
     initial_liquid_ = param<double>(p, "initial_liquid_volume");
     wall_film_ = param<double>(p, "initial_wall_film_thickness");
-    lifecycle_ = BridgeLifecycle(theta_);
   }
 
   void declare(Declarations& d) override {
@@ -75,6 +79,9 @@ class LiquidBridges final : public Plugin {
   }
 
   void setup(const SetupContext& ctx) override {
+    if (liquid_name_) contact_angle_degrees_ = named_liquid(ctx, *liquid_name_).contact_angle;
+    theta_ = contact_angle_degrees_ * std::numbers::pi / 180.0;
+    lifecycle_ = BridgeLifecycle(theta_);
     const ParticleView p = ctx.particles();
     const double* liquid = p.scalar(liquid_);
     for (std::size_t i = 0; i < p.size; ++i)
@@ -192,7 +199,9 @@ class LiquidBridges final : public Plugin {
   }
 
   Log log_;
-  double theta_ = 0.0;
+  std::optional<std::string> liquid_name_;  // the /liquids entry, if params name one
+  double contact_angle_degrees_ = 0.0;      // from params or that entry
+  double theta_ = 0.0;                      // rad, from setup() on
   double initial_liquid_ = 0.0;
   double wall_film_ = 0.0;
   BridgeLifecycle lifecycle_{0.0};

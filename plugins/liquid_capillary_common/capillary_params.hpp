@@ -2,12 +2,16 @@
 #pragma once
 // The params the capillary plugins share (liquid.capillary_israelachvili and
 // liquid.capillary_willett), read from a config the kernel has already checked
-// against the plugin's schema (ranges and defaults included).
+// against the plugin's schema (ranges and defaults included). The liquid's
+// properties come from the params or from the liquid they name.
 #include <numbers>
+#include <optional>
+#include <string>
 
 #include <nlohmann/json.hpp>
 
 #include "granula/params.hpp"
+#include "liquid_common/liquid_params.hpp"
 
 namespace granula::liquid {
 
@@ -19,11 +23,27 @@ struct CapillaryParams {
 
 inline constexpr double degrees_to_radians(double degrees) { return degrees * (std::numbers::pi / 180.0); }
 
-inline CapillaryParams read_capillary_params(const nlohmann::json& p) {
-  CapillaryParams c;
-  c.surface_tension = param<double>(p, "surface_tension");
-  c.contact_angle = degrees_to_radians(param<double>(p, "contact_angle"));
-  c.min_gap = param<double>(p, "min_gap");
+// The liquid's part of the params: gamma, and theta from the config's degrees.
+inline void set_liquid_properties(CapillaryParams& c, double surface_tension, double contact_angle_degrees) {
+  c.surface_tension = surface_tension;
+  c.contact_angle = degrees_to_radians(contact_angle_degrees);
+}
+
+// The params as given, and the liquid they name instead of surface_tension
+// and contact_angle, if they do (liquid_common/liquid_params.hpp: exactly one
+// of the two sources, or this throws). With a name, gamma and theta are 0
+// until the plugin's setup() reads them from the config's liquids section.
+struct CapillaryConfig {
+  CapillaryParams params;
+  std::optional<std::string> liquid;
+};
+
+inline CapillaryConfig read_capillary_params(const nlohmann::json& p) {
+  CapillaryConfig c;
+  c.liquid = liquid_name(p, {"surface_tension", "contact_angle"});
+  if (!c.liquid)
+    set_liquid_properties(c.params, param<double>(p, "surface_tension"), param<double>(p, "contact_angle"));
+  c.params.min_gap = param<double>(p, "min_gap");
   return c;
 }
 

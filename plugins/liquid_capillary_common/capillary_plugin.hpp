@@ -1,15 +1,19 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 // What the capillary plugins have in common: their declarations (the bridge
-// history, the liquid field they require, the observable), the pair loop with
-// the plugin's pair law, and the observable. Each plugin adds its wall law.
+// history, the liquid field they require, the observable), the liquid read in
+// setup() when the params name one, the pair loop with the plugin's pair law,
+// and the observable. Each plugin adds its wall law.
 #include <cstdint>
+#include <optional>
+#include <string>
 #include <vector>
 
 #include "granula/plugin.hpp"
 #include "liquid_bridges/bridge_state.hpp"
 #include "liquid_capillary_common/capillary_batches.hpp"
 #include "liquid_capillary_common/capillary_params.hpp"
+#include "liquid_common/liquid_params.hpp"
 
 namespace granula::liquid {
 
@@ -22,7 +26,7 @@ inline constexpr const char* kMeanCapillaryForce = "mean_capillary_force";
 template <class PairLaw>
 class CapillaryPluginBase : public Plugin {
  public:
-  explicit CapillaryPluginBase(const CapillaryParams& params) : params_(params) {}
+  explicit CapillaryPluginBase(const CapillaryConfig& config) : params_(config.params), liquid_(config.liquid) {}
 
   void declare(Declarations& d) override {
     // Written by liquid.bridges (bridge_state.hpp); the volume is the same for
@@ -33,6 +37,13 @@ class CapillaryPluginBase : public Plugin {
     // provides it and alone creates bridges) is refused with a clear error.
     d.particle_scalar(kLiquidVolumeField, FieldUse::kRequire, 0.0, "m^3");
     mean_force_ = d.observable(kMeanCapillaryForce, "N");
+  }
+
+  // gamma and theta of the liquid the params name, if they name one.
+  void setup(const SetupContext& ctx) override {
+    if (!liquid_) return;
+    const LiquidProperties l = named_liquid(ctx, *liquid_);
+    set_liquid_properties(params_, l.surface_tension, l.contact_angle);
   }
 
   // liquid.bridges widens the range to the rupture distance while bridges exist.
@@ -53,6 +64,7 @@ class CapillaryPluginBase : public Plugin {
   CapillaryParams params_;
 
  private:
+  std::optional<std::string> liquid_;  // the /liquids entry, if the params name one
   PairHistoryId pair_bridge_, wall_bridge_;
   ObservableId mean_force_;
   CapillaryTally tally_;

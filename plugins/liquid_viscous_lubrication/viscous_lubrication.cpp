@@ -10,6 +10,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <limits>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -21,6 +22,7 @@
 #include "granula/granula.hpp"
 #include "liquid_bridges/bridge_state.hpp"
 #include "liquid_bridges/bridged_entries.hpp"
+#include "liquid_common/liquid_params.hpp"
 #include "viscous_lubrication_physics.hpp"
 
 namespace granula::viscous {
@@ -59,7 +61,10 @@ class ViscousLubricationPlugin final : public Plugin {
  public:
   explicit ViscousLubricationPlugin(const CreateArgs& args) {
     const nlohmann::json p = parse_params(args);
-    params_.viscosity = param<double>(p, "viscosity");
+    // The viscosity: params "liquid" names a /liquids entry (read in setup()),
+    // or params "viscosity" gives it; exactly one of the two.
+    liquid_name_ = liquid::liquid_name(p, {"viscosity"});
+    if (!liquid_name_) params_.viscosity = param<double>(p, "viscosity");
     params_.min_gap_fraction = param<double>(p, "min_gap_fraction");
     params_.scheme = parse_scheme(param<std::string>(p, "scheme"));
   }
@@ -71,6 +76,10 @@ class ViscousLubricationPlugin final : public Plugin {
     pair_bridge_ = d.pair_history(liquid::kBridgeHistory, liquid::BridgeLayout::kWidth, false);
     wall_bridge_ = d.wall_history(liquid::kBridgeHistory, liquid::BridgeLayout::kWidth);
     mean_force_ = d.observable("mean_viscous_force", "N");
+  }
+
+  void setup(const SetupContext& ctx) override {
+    if (liquid_name_) params_.viscosity = liquid::named_liquid(ctx, *liquid_name_).viscosity;
   }
 
   // The explicit limit 2 m*/c_n at h_min for the lightest, most damped case
@@ -190,6 +199,7 @@ class ViscousLubricationPlugin final : public Plugin {
 
  private:
   ViscousParams params_;
+  std::optional<std::string> liquid_name_;  // the /liquids entry, if the params name one
   PairHistoryId pair_bridge_;
   PairHistoryId wall_bridge_;
   ObservableId mean_force_;

@@ -5,12 +5,14 @@
 // and the mass follows Eq. 19. Plumbing only; the physics is in
 // coating_drying_physics.hpp and liquid_common/.
 #include <cmath>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "coating_drying_physics.hpp"
 #include "granula/granula.hpp"
 #include "liquid_bridges/bridge_state.hpp"
+#include "liquid_common/liquid_params.hpp"
 
 namespace granula::coating {
 
@@ -28,7 +30,10 @@ class CoatingDrying final : public Plugin {
     drying_rate_ = param<double>(p, "drying_rate");
     wall_drying_rate_ = param<double>(p, "wall_drying_rate");
     alpha_ = param<double>(p, "loading_coefficient");
-    liquid_density_ = param<double>(p, "liquid_density");
+    // The liquid density: params "liquid" names a /liquids entry (read in
+    // setup()), or params "liquid_density" gives it; exactly one of the two.
+    liquid_name_ = liquid::liquid_name(p, {"liquid_density"});
+    if (!liquid_name_) liquid_density_ = param<double>(p, "liquid_density");
     const nlohmann::json& coat = p.at("coating_density");
     coating_from_core_ = coat.is_string();  // "core": each species' own density (PHYSICS.md)
     if (!coating_from_core_) coating_density_ = coat.get<double>();
@@ -48,6 +53,7 @@ class CoatingDrying final : public Plugin {
   }
 
   void setup(const SetupContext& ctx) override {
+    if (liquid_name_) liquid_density_ = liquid::named_liquid(ctx, *liquid_name_).density;
     core_density_.clear();
     coat_density_.clear();
     for (int s = 0; s < ctx.species_count(); ++s) {
@@ -157,7 +163,8 @@ class CoatingDrying final : public Plugin {
   double drying_rate_ = 0.0;       // phi_R, kg/s per particle
   double wall_drying_rate_ = 0.0;  // kg/(s m^2) of wall cell
   double alpha_ = 0.0;
-  double liquid_density_ = 0.0;
+  double liquid_density_ = 0.0;             // rho_l, from params or (from setup() on) the liquid
+  std::optional<std::string> liquid_name_;  // the /liquids entry, if the params name one
   bool coating_from_core_ = true;
   double coating_density_ = 0.0;
   std::vector<double> core_density_;  // by species

@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: MIT
 // liquid.bridges through the real loop: formation below the sum of the films
 // (Eq. 13), rupture at the Lian distance (Eq. 15), the lending rule with several
-// bridges, volume conservation in a closed wet scene, seeding, and bad input.
+// bridges, volume conservation in a closed wet scene, seeding, bad input, and
+// the contact angle from the config's liquids section (params "liquid").
 // GCC bug 105651: see contact_common/testing/schema_checks.hpp.
 #if defined(__GNUC__) && !defined(__clang__) && __GNUC__ == 12
 #pragma GCC diagnostic ignored "-Wrestrict"
@@ -17,6 +18,7 @@
 #include "config/config.hpp"
 #include "contact_common/testing/fake_host.hpp"
 #include "contact_common/testing/schema_checks.hpp"
+#include "liquid_common/testing/liquid_by_name.hpp"
 #include "support/scene.hpp"
 #include "support/wet_pour.hpp"
 
@@ -219,8 +221,61 @@ TEST(LiquidBridges, BadInputNamesTheJsonPath) {
   refused({{"contact_angle", 30}, {"initial_liquid_volume", -1e-9}}, "/pipeline/0/params/initial_liquid_volume");
   refused({{"contact_angle", 30}, {"initial_wall_film_thickness", -1e-6}},
           "/pipeline/0/params/initial_wall_film_thickness");
-  refused({{"initial_liquid_volume", 1e-9}}, "/pipeline/0/params");  // contact_angle is required
   refused({{"contact_angle", 30}, {"surface_tension", 0.07}}, "surface_tension");  // unknown key
+}
+
+namespace {
+
+namespace lt = granula::liquid::testing;
+
+// Two wet pellets 1 um apart (their films form a bridge at once), the second
+// leaving at 1 m/s: the bridge ruptures at h_rup = (1 + theta/2) V_b^(1/3)
+// (Eq. 15), ~0.73 mm, within the 1000 steps. `params`: liquid.bridges' own.
+json separating_pair(const std::filesystem::path& dir, const json& params) {
+  const double gap = 1e-6, x = kRadius + 0.5 * gap;
+  granula::test::write_particles_csv(dir / "p.csv",
+                                     {{{-x, 0, 0}, {}, {}, kRadius}, {{x, 0, 0}, {1.0, 0, 0}, {}, kRadius}});
+  json doc = granula::test::pellet_scene(1e-6, 1000);
+  doc["liquids"] = lt::liquids_with_water();
+  doc["particles"] = json::array({{{"type", "csv"}, {"file", "p.csv"}, {"species", "p"}}});
+  doc["pipeline"] = json::array({{{"plugin", "liquid.bridges"}, {"params", params}}});
+  return doc;
+}
+
+std::vector<double> separating_pair_trace(const std::string& name, const json& params) {
+  const auto dir = granula::test::scratch_dir(name);
+  auto sim = granula::test::build(separating_pair(dir, params), dir);
+  std::vector<double> trace = lt::run_trace(*sim, 1000);
+  EXPECT_EQ(observable(*sim, "bridges_formed"), 1.0) << name;
+  EXPECT_EQ(observable(*sim, "bridges_ruptured"), 1.0) << name << ": the contact angle must have mattered";
+  return trace;
+}
+
+}  // namespace
+
+TEST(LiquidBridges, LiquidByNameGivesTheExplicitContactAngleBitForBit) {
+  const json liquid = {{"liquid", "water"}, {"initial_liquid_volume", 1e-10}};
+  const json explicit_params = {{"contact_angle", lt::kWaterContactAngle}, {"initial_liquid_volume", 1e-10}};
+  const std::vector<double> by_name = separating_pair_trace("by_name", liquid);
+  lt::expect_bitwise_equal(by_name, separating_pair_trace("explicit", explicit_params));
+  // The comparison sees the angle: another one ruptures the bridge elsewhere.
+  json other = explicit_params;
+  other["contact_angle"] = 0.0;
+  EXPECT_NE(by_name, separating_pair_trace("other_angle", other));
+}
+
+TEST(LiquidBridges, ContactAngleFromBothSourcesOrNeitherIsRefused) {
+  const auto dir = granula::test::scratch_dir("sources");
+  lt::expect_refused(separating_pair(dir, {{"liquid", "water"}, {"contact_angle", 28.65}}), dir,
+                     {"/pipeline/0/params", "liquid.bridges", "give either liquid or contact_angle, not both"});
+  lt::expect_refused(separating_pair(dir, {{"initial_liquid_volume", 1e-10}}), dir,
+                     {"/pipeline/0/params", "liquid.bridges", "give liquid", "or contact_angle; found neither"});
+}
+
+TEST(LiquidBridges, AnUnknownLiquidIsRefusedAtItsPointer) {
+  const auto dir = granula::test::scratch_dir("unknown");
+  lt::expect_refused(separating_pair(dir, {{"liquid", "watr"}}), dir,
+                     {"/pipeline/0/params/liquid", "unknown liquid \"watr\"", "did you mean \"water\""});
 }
 
 TEST(LiquidBridges, NegativeLiquidFromTheParticleFileIsRefused) {

@@ -7,6 +7,7 @@
 // GCC bug 105651: a .cpp including this must start with the -Wrestrict pragma
 // of contact_common/testing/schema_checks.hpp.
 #include <cmath>
+#include <cstring>
 #include <fstream>
 #include <memory>
 #include <string>
@@ -122,9 +123,56 @@ inline void check_descriptor_schema_and_readme(const PluginUnderTest& p, const c
     q[key] = value;
     EXPECT_FALSE(ct::validate(p.schema(), q).empty()) << key << " = " << value;
   }
-  EXPECT_FALSE(ct::validate(p.schema(), {{"contact_angle", 30}}).empty());      // surface_tension required
-  EXPECT_FALSE(ct::validate(p.schema(), {{"surface_tension", 0.07}}).empty());  // contact_angle required
+  // The liquid by name instead (a string); which source gives gamma and theta,
+  // exactly one, the plugin checks when created (check_liquid_sources), not
+  // the schema: neither is required there.
+  EXPECT_TRUE(ct::validate(p.schema(), {{"liquid", "water"}}).empty());
+  EXPECT_FALSE(ct::validate(p.schema(), {{"liquid", 1}}).empty());
+  EXPECT_EQ(p.schema().at("properties").at("liquid").at("x-unit"), "1");
+  EXPECT_FALSE(p.schema().contains("required"));
   EXPECT_EQ(ct::with_defaults(p.schema(), ok).at("min_gap"), 0);
+}
+
+// Params "liquid" (liquid_common/liquid_params.hpp) in layer 1: created with
+// the name and set up with a host whose liquids section defines it, the plugin
+// adds bit for bit the pair and wall forces of the explicit params (the water
+// case's sweeps); params giving a property from both sources, or from
+// neither, are refused when the plugin is created, naming the keys.
+inline void check_liquid_sources(PluginUnderTest& p) {
+  const Case c = cases()[0];
+  auto forces = [&](const nlohmann::json& params) {
+    PluginPtr plugin = p.create(params);
+    contact::testing::FakeSetup host;
+    host.liquids["water"] = LiquidProperties{1000.0, c.gamma, 1.01e-3, c.theta_degrees};
+    plugin->setup(host);
+    const auto pairs = make_pair_batch(p.decl, sweep(c));
+    plugin->pair_forces(pairs->ctx, pairs->pairs);
+    const auto walls = make_wall_batch(p.decl, sweep(c));
+    plugin->wall_forces(walls->ctx, walls->walls);
+    std::vector<Vec3> f = pairs->force;
+    f.insert(f.end(), walls->force.begin(), walls->force.end());
+    return f;
+  };
+  const std::vector<Vec3> by_name = forces({{"liquid", "water"}});
+  const std::vector<Vec3> explicit_params = forces(c.params());
+  ASSERT_EQ(by_name.size(), explicit_params.size());
+  EXPECT_EQ(std::memcmp(by_name.data(), explicit_params.data(), by_name.size() * sizeof(Vec3)), 0);
+  EXPECT_GT(norm(by_name[0]), 0.0) << "the sweep's contact entry has a force";
+  const std::vector<std::pair<nlohmann::json, std::string>> refused = {
+      {{{"liquid", "water"}, {"contact_angle", 30}}, "params: give either liquid or contact_angle, not both"},
+      {{{"liquid", "water"}, {"surface_tension", 0.07}}, "params: give either liquid or surface_tension, not both"},
+      {nlohmann::json::object(),
+       "params: give liquid (the name of an entry of /liquids) or surface_tension and contact_angle; found neither"},
+      {{{"surface_tension", 0.07}}, "params: missing contact_angle"},
+      {{{"contact_angle", 30}}, "params: missing surface_tension"}};
+  for (const auto& [params, message] : refused) {
+    try {
+      p.create(params);
+      ADD_FAILURE() << "accepted " << params.dump();
+    } catch (const std::runtime_error& e) {
+      EXPECT_NE(std::string(e.what()).find(message), std::string::npos) << e.what();
+    }
+  }
 }
 
 // The liquid state contract of plugins/liquid_bridges/bridge_state.hpp.

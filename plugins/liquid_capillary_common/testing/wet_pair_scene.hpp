@@ -7,11 +7,16 @@
 // turns its force into the velocity v1 = (dt/2) F/m. The first half kick used
 // the set-up forces (no bridge yet: zero) and the drift moved nothing (v = 0),
 // so the gap at step 1 is the initial gap exactly and a = 2 v1 / dt.
-// Needs tests/support/scene.hpp (include dir tests/).
+// The tests of params "liquid" run the same pair longer, with the liquid by
+// name and by its values. Needs tests/support/scene.hpp (include dir tests/).
+#include <cstdint>
+#include <filesystem>
 #include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
+#include "liquid_common/testing/liquid_by_name.hpp"
 #include "support/scene.hpp"
 
 namespace granula::liquid::testing {
@@ -32,18 +37,27 @@ struct WetPairResult {
   double mean_capillary_force = -1.0;  // observable after step 1 (N)
 };
 
-// `capillary`: the pipeline entry of the plugin under test.
-inline WetPairResult run_wet_pair(const WetPair& w, const nlohmann::json& capillary) {
-  const auto dir = granula::test::scratch_dir("wet_pair");
+// The scene, its particle file written into `dir`: liquid.bridges is pipeline
+// entry 0, `capillary` (the pipeline entry of the plugin under test) entry 1,
+// for `steps` steps. The liquids section defines the paper's water.
+inline nlohmann::json wet_pair_scene(const WetPair& w, const nlohmann::json& capillary,
+                                     const std::filesystem::path& dir, std::uint64_t steps = 1) {
   const double x = w.radius + 0.5 * w.gap;
   granula::test::write_particles_csv(dir / "p.csv", {{{-x, 0, 0}, {}, {}, w.radius}, {{x, 0, 0}, {}, {}, w.radius}});
-  nlohmann::json doc = granula::test::pellet_scene(w.dt, 1);
+  nlohmann::json doc = granula::test::pellet_scene(w.dt, steps);
+  doc["liquids"] = liquids_with_water();
   doc["particles"] = nlohmann::json::array({{{"type", "csv"}, {"file", "p.csv"}, {"species", "p"}}});
   doc["pipeline"] = nlohmann::json::array(
       {{{"plugin", "liquid.bridges"},
         {"params", {{"contact_angle", w.contact_angle}, {"initial_liquid_volume", w.liquid_per_particle}}}},
        capillary});
-  auto sim = granula::test::build(doc, dir);
+  return doc;
+}
+
+// `capillary`: the pipeline entry of the plugin under test.
+inline WetPairResult run_wet_pair(const WetPair& w, const nlohmann::json& capillary) {
+  const auto dir = granula::test::scratch_dir("wet_pair");
+  auto sim = granula::test::build(wet_pair_scene(w, capillary, dir), dir);
   sim->step();
   WetPairResult r;
   const auto& store = sim->store();
@@ -55,6 +69,57 @@ inline WetPairResult run_wet_pair(const WetPair& w, const nlohmann::json& capill
   for (std::size_t k = 0; k < table.names.size(); ++k)
     if (table.names[k] == "mean_capillary_force") r.mean_capillary_force = table.values[k];
   return r;
+}
+
+// Params "liquid" of the capillary plugin `id` (liquid_common/liquid_params.hpp).
+
+// The wet pair pulled together over 200 steps, with "liquid": "water" and with
+// water's surface_tension and contact_angle as params: the same run bit for
+// bit. A third run with another surface tension shows the comparison sees it.
+inline void expect_liquid_by_name_is_explicit(const std::string& id) {
+  const WetPair w;
+  auto trace = [&](const std::string& name, const nlohmann::json& params) {
+    const auto dir = granula::test::scratch_dir(name);
+    auto sim = granula::test::build(wet_pair_scene(w, {{"plugin", id}, {"params", params}}, dir, 200), dir);
+    std::vector<double> t = run_trace(*sim, 200);
+    EXPECT_GT(granula::test::observable(*sim, "mean_capillary_force"), 0.0) << name;
+    return t;
+  };
+  const std::vector<double> by_name = trace("by_name", {{"liquid", "water"}});
+  expect_bitwise_equal(
+      by_name, trace("explicit", {{"surface_tension", kWaterSurfaceTension}, {"contact_angle", kWaterContactAngle}}));
+  EXPECT_NE(by_name, trace("other_gamma",
+                           {{"surface_tension", 0.5 * kWaterSurfaceTension}, {"contact_angle", kWaterContactAngle}}));
+}
+
+// Each property from one source: "liquid" with either explicit key, or
+// neither (none of the three keys, or one key alone), is refused naming the
+// entry and the keys.
+inline void expect_liquid_sources_refused(const std::string& id) {
+  const WetPair w;
+  const auto dir = granula::test::scratch_dir("sources");
+  auto refused = [&](const nlohmann::json& params, const std::vector<std::string>& fragments) {
+    std::vector<std::string> all = {"/pipeline/1/params", id};
+    all.insert(all.end(), fragments.begin(), fragments.end());
+    expect_refused(wet_pair_scene(w, {{"plugin", id}, {"params", params}}, dir), dir, all);
+  };
+  refused({{"liquid", "water"}, {"surface_tension", 0.07575}}, {"give either liquid or surface_tension, not both"});
+  refused({{"liquid", "water"}, {"contact_angle", 28.65}}, {"give either liquid or contact_angle, not both"});
+  refused({{"liquid", "water"}, {"surface_tension", 0.07575}, {"contact_angle", 28.65}},
+          {"give either liquid or surface_tension and contact_angle, not both"});
+  refused(nlohmann::json::object(), {"give liquid", "or surface_tension and contact_angle; found neither"});
+  refused({{"min_gap", 1e-7}}, {"found neither"});
+  refused({{"surface_tension", 0.07575}}, {"missing contact_angle", "or liquid"});
+  refused({{"contact_angle", 28.65}}, {"missing surface_tension", "or liquid"});
+}
+
+// A name /liquids does not define: refused by the loader at its pointer, with
+// a suggestion.
+inline void expect_unknown_liquid_refused(const std::string& id) {
+  const WetPair w;
+  const auto dir = granula::test::scratch_dir("unknown");
+  expect_refused(wet_pair_scene(w, {{"plugin", id}, {"params", {{"liquid", "Water"}}}}, dir), dir,
+                 {"/pipeline/1/params/liquid", "unknown liquid \"Water\"", "did you mean \"water\""});
 }
 
 }  // namespace granula::liquid::testing

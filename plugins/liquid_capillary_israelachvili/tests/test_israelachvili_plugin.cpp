@@ -282,3 +282,5 @@ TEST_F(IsraelachviliPlugin, ThreadsChangeNeitherTheForcesNorTheRepeatability) {
   EXPECT_NEAR(means[1] / means[0], 1.0, 1e-13);  // the same sum in another grouping
   EXPECT_EQ(means[1], means[2]);                 // bitwise for a fixed thread count
 }
+
+TEST_F(IsraelachviliPlugin, LiquidByNameAddsTheExplicitForcesAndOneSourceIsRequired) { lt::check_liquid_sources(plugin_); }

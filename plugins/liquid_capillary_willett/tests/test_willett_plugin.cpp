@@ -200,3 +200,5 @@ TEST_F(WillettPlugin, ObservableIsTheMeanOverThisStepsBridges) {
   p->observe(ctx, sink);
   EXPECT_EQ(sink.values.at(0), 0.0);
 }
+
+TEST_F(WillettPlugin, LiquidByNameAddsTheExplicitForcesAndOneSourceIsRequired) { lt::check_liquid_sources(plugin_); }

@@ -3,6 +3,9 @@
 // gap apart, no gravity. Their initial accelerations must be +-F/m with F from
 // Willett et al. (2000) (written out here), the bridge volume being both
 // particles' liquid (a first bridge takes all of each partner's free liquid).
+// And params "liquid": the same pair with the config's water by name and by
+// its values, bit for bit, and the refusals of both sources, neither, and an
+// undefined name.
 #include <cmath>
 
 #include <gtest/gtest.h>
@@ -30,3 +33,12 @@ TEST(WillettWetPair, InitialAccelerationIsWillettsForceOverTheMass) {
   EXPECT_NEAR(r.acceleration_j / -a, 1.0, 1e-9) << "and the partner towards it (-x)";
   EXPECT_NEAR(r.mean_capillary_force / static_cast<double>(F), 1.0, 1e-9);
 }
+
+// Params "liquid": the config's water instead of surface_tension and contact_angle.
+TEST(WillettWetPair, LiquidByNameIsTheExplicitParamsBitForBit) {
+  lt::expect_liquid_by_name_is_explicit("liquid.capillary_willett");
+}
+
+TEST(WillettWetPair, BothSourcesOrNeitherAreRefused) { lt::expect_liquid_sources_refused("liquid.capillary_willett"); }
+
+TEST(WillettWetPair, AnUnknownLiquidIsRefusedAtItsPointer) { lt::expect_unknown_liquid_refused("liquid.capillary_willett"); }

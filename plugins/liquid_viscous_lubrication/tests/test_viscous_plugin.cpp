@@ -87,9 +87,13 @@ TEST_F(ViscousPlugin, DescriptorSchemaAndReadme) {
   const auto full = gt::with_defaults(schema_, {{"viscosity", 1e-3}});
   EXPECT_EQ(full.at("min_gap_fraction"), 0.01);
   EXPECT_EQ(full.at("scheme"), "exponential");
-  // Refused: no viscosity, a non-positive viscosity or gap fraction, an unknown
-  // scheme, an unknown key.
-  EXPECT_FALSE(gt::validate(schema_, nlohmann::json::object()).empty());
+  // Refused: a non-positive viscosity or gap fraction, an unknown scheme, an
+  // unknown key. No viscosity at all is the plugin's refusal, not the
+  // schema's (it may come from a liquid instead: ViscousLiquidByName).
+  EXPECT_TRUE(gt::validate(schema_, nlohmann::json::object()).empty());
+  EXPECT_THROW(create(nlohmann::json::object()), std::runtime_error);
+  EXPECT_TRUE(gt::validate(schema_, {{"liquid", "water"}}).empty());
+  EXPECT_EQ(schema_.at("properties").at("liquid").at("x-unit"), "1");
   EXPECT_FALSE(gt::validate(schema_, {{"viscosity", 0.0}}).empty());
   EXPECT_FALSE(gt::validate(schema_, {{"viscosity", 1e-3}, {"min_gap_fraction", 0.0}}).empty());
   EXPECT_FALSE(gt::validate(schema_, {{"viscosity", 1e-3}, {"scheme", "verlet"}}).empty());

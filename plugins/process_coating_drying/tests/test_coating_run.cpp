@@ -2,7 +2,8 @@
 // process.coating_drying through the real loop with liquid.bridges, which
 // provides and seeds the liquid: a wet particle drying at rest (Eqs. 24, 26,
 // 28, 19 and conservation), wall cells of a mesh drying (Eq. 29), particles a
-// source inserts, and the library's descriptor, schema and README snippet.
+// source inserts, the liquid density from the config's liquids section (params
+// "liquid"), and the library's descriptor, schema and README snippet.
 // GCC bug 105651: see contact_common/testing/schema_checks.hpp.
 #if defined(__GNUC__) && !defined(__clang__) && __GNUC__ == 12
 #pragma GCC diagnostic ignored "-Wrestrict"
@@ -13,10 +14,13 @@
 #include <fstream>
 #include <limits>
 #include <numbers>
+#include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "contact_common/testing/fake_host.hpp"
 #include "contact_common/testing/schema_checks.hpp"
+#include "liquid_common/testing/liquid_by_name.hpp"
 #include "liquid_common/volume_rules.hpp"
 #include "support/scene.hpp"
 
@@ -355,7 +359,66 @@ TEST(CoatingRun, DescriptorSchemaAndReadme) {
     p[key] = bad;
     EXPECT_FALSE(gt::validate(schema, p).empty()) << key << " = " << bad;
   }
+  // No silent liquid density: without liquid_density (or a liquid that gives
+  // it, CoatingLiquidByName) the plugin refuses to be created; the schema
+  // cannot require the key, which a liquid may replace.
   json missing = ok;
   missing.erase("liquid_density");
-  EXPECT_FALSE(gt::validate(schema, missing).empty()) << "no silent liquid density";
+  EXPECT_TRUE(gt::validate(schema, missing).empty());
+  EXPECT_THROW(gt::create_instance(d, gt::with_defaults(schema, missing)), std::runtime_error);
+  EXPECT_EQ(schema.at("properties").at("liquid").at("x-unit"), "1");
+}
+
+namespace {
+
+namespace lt = granula::liquid::testing;
+
+// The drying of WetParticleAtRestDries... (1 ms steps, alpha 0.4) with the
+// liquid density from `liquid_params` (params "liquid" or "liquid_density"):
+// pipeline entry 0 liquid.bridges, 1 process.coating_drying. The liquids
+// section defines water (1000 kg/m^3, the kRhoL of the explicit params).
+json drying_pellet(const std::filesystem::path& dir, const json& liquid_params) {
+  json doc = resting_pellet_scene(dir, 1e-3, 250);
+  doc["liquids"] = lt::liquids_with_water();
+  json coating = drying(kRate, 0.4);
+  coating["params"].erase("liquid_density");
+  coating["params"].update(liquid_params);
+  doc["pipeline"] = json::array({bridges(3.05e-13), coating});
+  return doc;
+}
+
+std::vector<double> drying_pellet_trace(const std::string& name, const json& liquid_params) {
+  const auto dir = granula::test::scratch_dir(name);
+  auto sim = granula::test::build(drying_pellet(dir, liquid_params), dir);
+  std::vector<double> trace = lt::run_trace(*sim, 250);
+  EXPECT_EQ(field(*sim, "liquid_volume", 0), 0.0) << name << ": dried out within the run";
+  return trace;
+}
+
+}  // namespace
+
+TEST(CoatingLiquidByName, TheRunIsTheExplicitLiquidDensitysBitForBit) {
+  // The density sets the drying rate (Eq. 24) and the film's mass (Eq. 19):
+  // radius, mass, inertia, the films and the observables at every step.
+  static_assert(kRhoL == lt::kWaterDensity, "the explicit params are water's");
+  const std::vector<double> by_name = drying_pellet_trace("by_name", {{"liquid", "water"}});
+  lt::expect_bitwise_equal(by_name, drying_pellet_trace("explicit", {{"liquid_density", kRhoL}}));
+  // The comparison sees the density: a denser liquid dries more slowly.
+  EXPECT_NE(by_name, drying_pellet_trace("other_density", {{"liquid_density", 1.1 * kRhoL}}));
+}
+
+TEST(CoatingLiquidByName, BothSourcesOrNeitherAreRefused) {
+  const auto dir = granula::test::scratch_dir("sources");
+  lt::expect_refused(drying_pellet(dir, {{"liquid", "water"}, {"liquid_density", kRhoL}}), dir,
+                     {"/pipeline/1/params", "process.coating_drying",
+                      "params: give either liquid or liquid_density, not both"});
+  lt::expect_refused(drying_pellet(dir, json::object()), dir,
+                     {"/pipeline/1/params", "process.coating_drying",
+                      "params: give liquid (the name of an entry of /liquids) or liquid_density; found neither"});
+}
+
+TEST(CoatingLiquidByName, AnUnknownLiquidIsRefusedAtItsPointer) {
+  const auto dir = granula::test::scratch_dir("unknown");
+  lt::expect_refused(drying_pellet(dir, {{"liquid", "wate"}}), dir,
+                     {"/pipeline/1/params/liquid", "unknown liquid \"wate\"", "did you mean \"water\""});
 }
