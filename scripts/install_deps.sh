@@ -1,12 +1,13 @@
 #!/usr/bin/env bash
 # SPDX-License-Identifier: MIT
 # Installs granula's build dependencies from Debian's packages, only those missing.
-#   install_deps.sh          what building and running need
+#   install_deps.sh          what building and running need (matplotlib for
+#                            `granula plot`, which the plot tests use too)
 #   install_deps.sh --tests  also what the test suite uses (VTK's reader for
 #                            the ParaView-format check of writer.vtk)
 set -euo pipefail
 packages=(cmake ninja-build g++ libboost-dev libboost-program-options-dev libeigen3-dev
-          nlohmann-json3-dev libspdlog-dev libfmt-dev libgtest-dev libvalijson-dev python3)
+          nlohmann-json3-dev libspdlog-dev libfmt-dev libgtest-dev libvalijson-dev python3 python3-matplotlib)
 if [ "${1:-}" = "--tests" ]; then
   packages+=(python3-vtk9)
 fi
