@@ -9,7 +9,9 @@
 #include <fstream>
 #include <sstream>
 
+#include "config/config_base.hpp"
 #include "config/json_text.hpp"
+#include "config/param_references.hpp"
 #include "config/scene_checks.hpp"
 #include "config/schema_check.hpp"
 #include "config/suggest.hpp"
@@ -52,9 +54,10 @@ std::string unknown_plugin_message(const std::string& id, const PluginRegistry& 
          "); add a folder with --plugin-path or GRANULA_PLUGIN_PATH";
 }
 
-std::vector<ConfigProblem> check_pipeline(json& doc, PluginRegistry& registry) {
+std::vector<ConfigProblem> check_pipeline(json& doc, PluginRegistry& registry, const std::filesystem::path& base_dir) {
   std::vector<ConfigProblem> problems;
   if (!doc.is_object() || !doc.contains("pipeline") || !doc["pipeline"].is_array()) return problems;
+  std::vector<PipelineEntryInfo> valid;  // entries whose params passed their schema
   json& pipeline = doc["pipeline"];
   for (std::size_t i = 0; i < pipeline.size(); ++i) {
     json& entry = pipeline[i];
@@ -82,7 +85,14 @@ std::vector<ConfigProblem> check_pipeline(json& doc, PluginRegistry& registry) {
     fill_defaults(entry["params"], schema);
     const auto found = check_against_schema(entry["params"], schema, {at + "/params", id});
     problems.insert(problems.end(), found.begin(), found.end());
+    if (found.empty() && entry.contains("name") && entry["name"].is_string())
+      valid.push_back({i, entry["name"].get<std::string>(), plugin->descriptor().roles, &plugin->schema()});
   }
+  // Params naming files or other instances (schema annotations x-path and
+  // x-instance-role), once the params themselves are valid.
+  resolve_param_paths(doc, valid, base_dir);
+  const auto refs = check_instance_references(doc, valid);
+  problems.insert(problems.end(), refs.begin(), refs.end());
   return problems;
 }
 
@@ -103,12 +113,12 @@ const json& kernel_schema() {
   return schema;
 }
 
-std::vector<ConfigProblem> validate_config(json& doc, PluginRegistry& registry) {
+std::vector<ConfigProblem> validate_config(json& doc, PluginRegistry& registry, const std::filesystem::path& base_dir) {
   const SchemaResolver& kernel = kernel_resolver();
   fill_defaults(doc, kernel);
   fill_instance_names(doc);
   auto problems = check_against_schema(doc, kernel, {"", ""});
-  const auto plugin_problems = check_pipeline(doc, registry);
+  const auto plugin_problems = check_pipeline(doc, registry, base_dir);
   problems.insert(problems.end(), plugin_problems.begin(), plugin_problems.end());
   const auto scene_problems = check_scene_consistency(doc);
   problems.insert(problems.end(), scene_problems.begin(), scene_problems.end());
@@ -121,7 +131,7 @@ LoadedConfig load_config_json(json doc, const std::string& source_name, const st
   // Empty sections first, so that --set can reach into a section the file leaves out.
   fill_defaults(doc, kernel_resolver(), DefaultsMode::kContainersOnly);
   auto problems = apply_overrides(doc, overrides);
-  const auto found = validate_config(doc, registry);
+  const auto found = validate_config(doc, registry, base_dir);
   problems.insert(problems.end(), found.begin(), found.end());
   if (!problems.empty()) {
     std::stable_sort(problems.begin(), problems.end(), pointer_less);
@@ -132,7 +142,7 @@ LoadedConfig load_config_json(json doc, const std::string& source_name, const st
 
 LoadedConfig load_config(const std::filesystem::path& file, const std::vector<ConfigOverride>& overrides,
                          PluginRegistry& registry) {
-  json doc = read_json_file(file, file.string());
+  json doc = resolve_config_base(read_json_file(file, file.string()), file);
   std::error_code ec;
   auto dir = std::filesystem::absolute(file, ec).parent_path();
   return load_config_json(std::move(doc), file.string(), dir, overrides, registry);

@@ -70,8 +70,10 @@ std::vector<ConfigProblem> apply_overrides(nlohmann::json& doc, const std::vecto
 nlohmann::json read_json_file(const std::filesystem::path& file, const std::string& source_name);
 nlohmann::json parse_json_text(const std::string& text, const std::string& source_name);
 // Every problem of a document (overrides already applied), filling the
-// kernel's and the plugins' defaults into it on the way.
-std::vector<ConfigProblem> validate_config(nlohmann::json& doc, PluginRegistry& registry);
+// kernel's and the plugins' defaults into it on the way, and making the
+// plugins' relative input paths absolute against base_dir (if not empty).
+std::vector<ConfigProblem> validate_config(nlohmann::json& doc, PluginRegistry& registry,
+                                           const std::filesystem::path& base_dir = {});
 // The kernel schema (kernel/config/kernel_schema.json, embedded at build time).
 const nlohmann::json& kernel_schema();
 // "error: <source>: N problems" and one indented line per problem.

@@ -27,8 +27,9 @@ Vec3 vec3_param(const nlohmann::json& params, const char* key) {
   return {v.at(0), v.at(1), v.at(2)};
 }
 
-// A relative path is taken relative to the working directory: the SDK does
-// not tell a plugin where its config file lies (README, Restrictions).
+// Through the kernel a relative path arrives made absolute against the
+// config's folder (the schema marks it x-path); created directly (tests), a
+// relative path is taken from the working directory.
 fs::path resolve(const std::string& file) {
   const fs::path p(file);
   return p.is_absolute() ? p : (fs::current_path() / p).lexically_normal();

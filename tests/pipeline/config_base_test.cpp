@@ -1,0 +1,95 @@
+// SPDX-License-Identifier: MIT
+// A config built on a base config: merge of its keys, JSON Patch operations,
+// chains, and the errors (missing base, cycle, failing operation).
+#include <gtest/gtest.h>
+
+#include <fstream>
+
+#include "config/config.hpp"
+#include "support/scene.hpp"
+
+namespace {
+
+using nlohmann::json;
+namespace fs = std::filesystem;
+
+void write(const fs::path& file, const json& doc) { std::ofstream(file) << doc.dump(2); }
+
+json gravity_scene() {
+  json doc = granula::test::pellet_scene(1e-4, 10);
+  doc["pipeline"] = json::array({{{"plugin", "body.gravity"}, {"params", {{"g", {0, 0, -9.81}}}}}});
+  return doc;
+}
+
+std::string load_error(const fs::path& file) {
+  try {
+    granula::kernel::load_config(file, {}, granula::test::registry());
+  } catch (const std::exception& e) {
+    return e.what();
+  }
+  return "";
+}
+
+}  // namespace
+
+TEST(ConfigBase, MergesKeysThenAppliesThePatch) {
+  const auto dir = granula::test::scratch_dir("merge");
+  write(dir / "base.json", gravity_scene());
+  write(dir / "case.json",
+        json{{"base", "base.json"},
+             {"time", {{"steps", 25}}},  // merged into the base's time: dt stays
+             {"patch", json::array({{{"op", "replace"}, {"path", "/pipeline/0/params/g"}, {"value", {0, 0, -1.62}}},
+                                    {{"op", "add"}, {"path", "/pipeline/-"},
+                                     {"value", {{"plugin", "body.gravity"}, {"name", "extra"}, {"params", json::object()}}}}})}});
+  const auto c = granula::kernel::load_config(dir / "case.json", {}, granula::test::registry());
+  EXPECT_EQ(c.doc["time"]["steps"], 25);
+  EXPECT_EQ(c.doc["time"]["dt"], 1e-4);
+  EXPECT_EQ(c.doc["pipeline"][0]["params"]["g"], json({0, 0, -1.62}));
+  EXPECT_EQ(c.doc["pipeline"].size(), 2u);
+  EXPECT_FALSE(c.doc.contains("base"));
+  EXPECT_FALSE(c.doc.contains("patch"));
+}
+
+TEST(ConfigBase, BasesChainAndPathsAreRelativeToEachFile) {
+  const auto dir = granula::test::scratch_dir("chain");
+  fs::create_directories(dir / "cases");
+  write(dir / "base.json", gravity_scene());
+  write(dir / "cases" / "mid.json", json{{"base", "../base.json"}, {"time", {{"steps", 7}}}});
+  write(dir / "cases" / "leaf.json", json{{"base", "mid.json"}, {"output", {{"interval", 0.5}}}});
+  const auto c = granula::kernel::load_config(dir / "cases" / "leaf.json", {}, granula::test::registry());
+  EXPECT_EQ(c.doc["time"]["steps"], 7);
+  EXPECT_EQ(c.doc["output"]["interval"], 0.5);
+}
+
+TEST(ConfigBase, ProblemsNameTheFileAndTheKey) {
+  const auto dir = granula::test::scratch_dir("errors");
+  write(dir / "base.json", gravity_scene());
+  write(dir / "missing.json", json{{"base", "nope.json"}});
+  std::string e = load_error(dir / "missing.json");
+  EXPECT_NE(e.find("missing.json"), std::string::npos) << e;
+  EXPECT_NE(e.find("/base: no config file"), std::string::npos) << e;
+
+  write(dir / "a.json", json{{"base", "b.json"}});
+  write(dir / "b.json", json{{"base", "a.json"}});
+  e = load_error(dir / "a.json");
+  EXPECT_NE(e.find("cycle"), std::string::npos) << e;
+
+  write(dir / "bad_op.json",
+        json{{"base", "base.json"},
+             {"patch", json::array({{{"op", "replace"}, {"path", "/time/dt"}, {"value", 2e-4}},
+                                    {{"op", "replace"}, {"path", "/pipeline/5/params/g"}, {"value", 1}}})}});
+  e = load_error(dir / "bad_op.json");
+  EXPECT_NE(e.find("bad_op.json"), std::string::npos) << e;
+  EXPECT_NE(e.find("/patch/1:"), std::string::npos) << e;
+
+  write(dir / "no_base.json", json{{"patch", json::array()}});
+  e = load_error(dir / "no_base.json");
+  EXPECT_NE(e.find("/patch: a patch needs a \"base\""), std::string::npos) << e;
+
+  // What the chain produces is validated like any config: a typo the patch
+  // brings in is reported at its pointer.
+  write(dir / "typo.json", json{{"base", "base.json"},
+                                {"patch", json::array({{{"op", "add"}, {"path", "/pipeline/0/params/gg"}, {"value", 1}}})}});
+  e = load_error(dir / "typo.json");
+  EXPECT_NE(e.find("/pipeline/0/params/gg"), std::string::npos) << e;
+}
