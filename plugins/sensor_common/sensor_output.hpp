@@ -84,6 +84,23 @@ inline TimeWindow window_from(const nlohmann::json& params) {
   return w;
 }
 
+// The suffix of an instance's observable and history names: empty for an
+// instance under its plugin id (the default name), else "_" and its name in
+// lower snake case, so that two instances (two windows, say) report separate
+// columns of timeseries.csv: "mean_contact_duration" and
+// "mean_contact_duration_late" for an instance named "late".
+inline std::string instance_suffix(const char* instance_name, const char* plugin_id) {
+  const std::string name = instance_name ? instance_name : "";
+  if (name.empty() || name == plugin_id) return "";
+  std::string suffix = "_";
+  for (const char c : name) {
+    if ((c >= 'a' && c <= 'z') || (c >= '0' && c <= '9')) suffix += c;
+    else if (c >= 'A' && c <= 'Z') suffix += static_cast<char>(c - 'A' + 'a');
+    else suffix += '_';
+  }
+  return suffix;
+}
+
 // A CSV cell: 17 significant digits (every double reads back exactly);
 // "inf" and "nan" as numpy and pandas read them.
 inline void put_number(std::string& out, double v) {

@@ -14,24 +14,28 @@
 
 #include <fmt/format.h>
 
+#include "sensor_common/sensor_output.hpp"
 #include "sensor_contact_force/contact_force_sample.hpp"
 
 namespace {
 
 using namespace granula;
 
+constexpr const char* kId = "sensor.contact_force";
+
 class ContactForceSensor final : public Plugin {
  public:
-  explicit ContactForceSensor(const CreateArgs& args) {
+  explicit ContactForceSensor(const CreateArgs& args)
+      : suffix_(sensor::instance_suffix(args.instance_name, kId)) {
     const auto p = parse_params(args);
     every_ = param<std::int64_t>(p, "every");
     if (every_ < 1) throw std::invalid_argument(fmt::format("params/every: expected an integer >= 1, got {}", every_));
   }
 
   void declare(Declarations& d) override {
-    obs_all_ = d.observable("mean_particle_contact_force", "N");
-    obs_in_contact_ = d.observable("mean_particle_contact_force_in_contact", "N");
-    obs_count_ = d.observable("particles_in_contact", "1");
+    obs_all_ = d.observable(("mean_particle_contact_force" + suffix_).c_str(), "N");
+    obs_in_contact_ = d.observable(("mean_particle_contact_force_in_contact" + suffix_).c_str(), "N");
+    obs_count_ = d.observable(("particles_in_contact" + suffix_).c_str(), "1");
   }
 
   void after_forces(const StepContext& ctx, const PairBatch& pairs, const WallBatch& walls,
@@ -53,6 +57,7 @@ class ContactForceSensor final : public Plugin {
   }
 
  private:
+  std::string suffix_;  // of the observables (sensor_output.hpp)
   std::int64_t every_ = 100;
   ObservableId obs_all_, obs_in_contact_, obs_count_;
   std::vector<Vec3> sum_;
@@ -62,5 +67,5 @@ class ContactForceSensor final : public Plugin {
 
 }  // namespace
 
-GRANULA_PLUGIN(ContactForceSensor, "sensor.contact_force", "1.0.0", granula::kRoleProcess,
+GRANULA_PLUGIN(ContactForceSensor, kId, "1.0.0", granula::kRoleProcess,
                "Mean magnitude of the total contact force per particle, over all particles and over those in contact")
