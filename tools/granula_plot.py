@@ -53,12 +53,13 @@ GROUP_TITLES = {key: title for key, title, _ in GROUPS}
 
 # SI units of the known observables ("1": a count).
 UNITS = {
-    "step": "1", "n_particles": "1", "particles_lost": "1", "mean_capillary_force": "N", "kinetic_energy": "J", "rotational_energy": "J", "mean_speed": "m/s",
-    "mean_contact_force": "N", "n_contacts": "1", "n_wall_contacts": "1", "mean_wall_contact_force": "N",
-    "n_bridges": "1", "bridges_formed": "1", "bridges_ruptured": "1", "mean_film_thickness": "m",
-    "mean_dry_layer_thickness": "m", "mean_drag_force": "N", "mean_viscous_force": "N", "n_droplets": "1",
+    "step": "1", "n_particles": "1", "particles_lost": "1", "kinetic_energy": "J", "rotational_energy": "J",
+    "mean_speed": "m/s", "mean_contact_force": "N", "n_contacts": "1", "n_wall_contacts": "1",
+    "mean_wall_contact_force": "N", "particles_in_contact": "1", "n_bridges": "1", "bridges_formed": "1",
+    "bridges_ruptured": "1", "mean_film_thickness": "m", "mean_dry_layer_thickness": "m",
+    "mean_capillary_force": "N", "mean_viscous_force": "N", "mean_drag_force": "N", "n_droplets": "1",
     "droplet_hits_particles": "1", "droplet_hits_walls": "1", "droplets_lost": "1", "spray_zone_particles": "1",
-    "gas_samples_clamped": "1", "particles_in_contact": "1",
+    "gas_samples_clamped": "1",
 }
 # What a unit measures, for axis labels.
 DIMENSIONS = {"J": "energy", "N": "force", "m/s": "speed", "m": "thickness", "m^3": "volume", "1": "count",
@@ -144,6 +145,7 @@ class Table:
     def __init__(self, path):
         self.path = path
         self.comments = []
+        self._floats = {}
         with open(path, newline="") as f:
             lines = []
             for line in f:
@@ -176,13 +178,16 @@ class Table:
         return None
 
     def floats(self, name):
-        out = []
-        for text in self.columns[name]:
-            try:
-                out.append(float(text))
-            except ValueError:
-                out.append(math.nan)
-        return out
+        """The column as floats (NaN where a value does not parse), computed once."""
+        if name not in self._floats:
+            out = []
+            for text in self.columns[name]:
+                try:
+                    out.append(float(text))
+                except ValueError:
+                    out.append(math.nan)
+            self._floats[name] = out
+        return self._floats[name]
 
     def text(self, name):
         return self.columns[name]
@@ -323,7 +328,7 @@ class Plotter:
                         page_labels.append(label)
                 ax.set_title(pretty(name))
                 ax.set_xlabel(axis_label("time", t_unit))
-                ax.set_ylabel(axis_label(DIMENSIONS.get(unit, "value"), shown))
+                ax.set_ylabel("time steps" if name == "step" else axis_label(DIMENSIONS.get(unit, "value"), shown))
                 if unit == "1":
                     ax.yaxis.get_major_locator().set_params(integer=True)
                 drawn = [v for _, table in tables if name in table.columns for v in table.floats(name)]
@@ -331,6 +336,8 @@ class Plotter:
                         "zero throughout" if all(v == 0 for v in drawn if math.isfinite(v)) else None)
                 if note:
                     ax.text(0.5, 0.62, note, transform=ax.transAxes, ha="center", va="center", color="0.45")
+                    if unit == "1":
+                        ax.set_ylim(-0.1, 1.0)  # whole counts, not +-0.04
                 panels.append({"quantity": name, "unit": unit, "series": series})
             title = f"{GROUP_TITLES[key]}: timeseries.csv"
             fig.suptitle(f"{title} — {self.subtitle(page_labels or None)}", x=0.02, ha="left", fontsize=11)
@@ -718,6 +725,8 @@ def draw_walls(plt, top, side, walls, box):
                 z_lo, z_hi = max(min(z0, z1), box["side"][2]), min(max(z0, z1), box["side"][3])
                 top.add_patch(plt.Circle((0, 0), R, fill=False, **style))
                 side.plot([R, R], [z_lo, z_hi], **style)
+                side.text(R, z_hi, f" {w.get('name', 'cylinder')}", rotation=90, va="top", ha="left", fontsize=7,
+                          color="0.4")
                 grow("top", -R, R, -R, R)
                 grow("side", 0, R, z_lo, z_hi)
             elif kind == "disc" and is_vertical(w["normal"]) and w["center"][0] == 0 and w["center"][1] == 0:
@@ -725,6 +734,7 @@ def draw_walls(plt, top, side, walls, box):
                 zc = w["center"][2] * 1e3
                 top.add_patch(plt.Circle((0, 0), R, fill=False, **style))
                 side.plot([0, R], [zc, zc], **style)
+                side.text(0.02 * R, zc, w.get("name", "disc"), va="bottom", ha="left", fontsize=7, color="0.4")
                 grow("top", -R, R, -R, R)
                 grow("side", 0, R, zc, zc)
         except (KeyError, TypeError, IndexError):

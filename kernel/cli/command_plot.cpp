@@ -81,7 +81,9 @@ fs::path find_plot_script() {
   std::vector<fs::path> candidates;
   std::error_code ec;
   const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
-  if (!ec) candidates.push_back((exe.parent_path() / ".." / "share" / "granula" / "granula_plot.py").lexically_normal());
+  if (!ec) {
+    candidates.push_back((exe.parent_path() / ".." / "share" / "granula" / "granula_plot.py").lexically_normal());
+  }
 #ifdef GRANULA_PLOT_SOURCE_SCRIPT
   candidates.emplace_back(GRANULA_PLOT_SOURCE_SCRIPT);
 #endif

@@ -290,7 +290,8 @@ TEST(Plot, AFolderWithoutTimeseriesIsAClearError) {
   EXPECT_NE(r.err.find("error: " + (dir / "not_a_run").string() + ": no timeseries.csv"), std::string::npos) << r.err;
   EXPECT_FALSE(fs::exists(dir / "not_a_run" / "plots"));
   // Every bad folder at once; a missing one said so.
-  r = run_granula("plot " + quoted(dir / "not_a_run") + " " + quoted(dir / "gone") + " --out " + quoted(dir / "p"), dir);
+  r = run_granula("plot " + quoted(dir / "not_a_run") + " " + quoted(dir / "gone") + " --out " + quoted(dir / "p"),
+                  dir);
   EXPECT_EQ(r.exit_code, 1);
   EXPECT_NE(r.err.find("no timeseries.csv"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find((dir / "gone").string() + ": no such folder"), std::string::npos) << r.err;
