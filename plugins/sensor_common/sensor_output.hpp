@@ -6,6 +6,7 @@
 // The files are written whole, under a temporary name renamed onto the final
 // one (writer_vtk/atomic_file.hpp), so a crash never leaves a truncated file.
 #include <cmath>
+#include <cstdint>
 #include <filesystem>
 #include <iterator>
 #include <limits>
@@ -14,6 +15,8 @@
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
+
+#include "granula/plugin.hpp"
 
 #include "writer_vtk/atomic_file.hpp"
 #include "writer_vtk/output_path.hpp"
@@ -67,7 +70,7 @@ struct TimeWindow {
   bool closed(double t) const { return t > stop + slack; }
   bool open_ended() const { return std::isinf(stop); }
   std::string text() const {
-    return open_ended() ? fmt::format("[{:.17g}, end of run]", start) : fmt::format("[{:.17g}, {:.17g}]", start, stop);
+    return open_ended() ? fmt::format("[{}, end of run]", start) : fmt::format("[{}, {}]", start, stop);
   }
 };
 
@@ -79,10 +82,60 @@ inline TimeWindow window_from(const nlohmann::json& params) {
   if (stop != params.end()) w.stop = stop->get<double>();
   if (!(w.stop >= w.start)) {
     throw std::invalid_argument(
-        fmt::format("params/stop: must be >= start ({:.17g} s), got {:.17g} s", w.start, w.stop));
+        fmt::format("params/stop: must be >= start ({} s), got {} s", w.start, w.stop));
   }
   return w;
 }
+
+// Which output calls a windowed writer samples: write() calls whose time is in
+// the window, each step once (the kernel calls write() at t = 0 and at every
+// output time). The first call past the window closes it: the writer then
+// writes its file, once. finish() closes it too if that has not happened; the
+// end state is not sampled there (it is an output time only if the run's
+// length is a multiple of output.interval, and then write() saw it already).
+class WindowedSampling {
+ public:
+  enum class Action { kSkip, kSample, kClose };
+
+  explicit WindowedSampling(TimeWindow window = {}) : window_(window) {}
+  const TimeWindow& window() const { return window_; }
+  void set_slack(double slack) { window_.slack = slack; }
+
+  Action on_write(const OutputContext& out) {
+    if (closed_) return Action::kSkip;
+    if (window_.closed(out.time)) {
+      closed_ = true;
+      return Action::kClose;
+    }
+    if (!window_.contains(out.time) || (samples_ > 0 && out.step == last_step_)) return Action::kSkip;
+    if (samples_ == 0) first_time_ = out.time;
+    last_time_ = out.time;
+    last_step_ = out.step;
+    ++samples_;
+    return Action::kSample;
+  }
+  // True if the file is still to be written.
+  bool on_finish() {
+    if (closed_) return false;
+    closed_ = true;
+    return true;
+  }
+
+  std::uint64_t samples() const { return samples_; }
+  // "output_times=N window=[a, b] s sampled=[first, last] s" for a '#' line.
+  std::string summary() const {
+    std::string s = fmt::format("output_times={} window={} s", samples_, window_.text());
+    if (samples_ > 0) s += fmt::format(" sampled=[{}, {}] s", first_time_, last_time_);
+    return s;
+  }
+
+ private:
+  TimeWindow window_;
+  bool closed_ = false;
+  std::uint64_t samples_ = 0;
+  std::uint64_t last_step_ = 0;
+  double first_time_ = 0.0, last_time_ = 0.0;
+};
 
 // The suffix of an instance's observable and history names: empty for an
 // instance under its plugin id (the default name), else "_" and its name in
@@ -101,7 +154,7 @@ inline std::string instance_suffix(const char* instance_name, const char* plugin
   return suffix;
 }
 
-// A CSV cell: 17 significant digits (every double reads back exactly);
+// A CSV cell: the shortest text that reads back as the same double (fmt's {});
 // "inf" and "nan" as numpy and pandas read them.
 inline void put_number(std::string& out, double v) {
   if (std::isnan(v)) {
@@ -109,7 +162,7 @@ inline void put_number(std::string& out, double v) {
   } else if (std::isinf(v)) {
     out += v > 0 ? "inf" : "-inf";
   } else {
-    fmt::format_to(std::back_inserter(out), "{:.17g}", v);
+    fmt::format_to(std::back_inserter(out), "{}", v);
   }
 }
 
