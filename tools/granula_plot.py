@@ -12,7 +12,8 @@ OUT_DIR/plots for one folder; required for several):
                           panel per column, on pages by group: motion,
                           contacts, liquid, droplets, coating, forces, other
   speed_histogram.png     speed_histogram.csv (bin_low, bin_high, ...)
-  film_thickness_cdf.png  film_thickness_cdf.csv (time, h0, cdf), a curve per time
+  film_thickness_cdf.png  film_thickness_cdf.csv ([requested_time,] time, h0,
+                          cdf), a curve per (requested) time
   solid_fraction_rz.png   solid_fraction_rz.csv (r_low, r_high, z_low, z_high,
                           solid_fraction) as an (r, z) colour map
   contact_durations.png   durations of the ended contacts of contacts.csv
@@ -375,12 +376,23 @@ class Plotter:
                 picks = sorted({round(k * (len(groups) - 1) / 5) for k in range(6)})
                 groups = [groups[k] for k in picks]
             for k, (time, rows) in enumerate(groups):
+                # The overflow row [e_n, inf) has no width to draw: its share goes
+                # into the legend.
+                over = [i for i in rows if not math.isfinite(table.floats("bin_high")[i])]
+                rows = [i for i in rows if math.isfinite(table.floats("bin_low")[i])
+                        and math.isfinite(table.floats("bin_high")[i])]
+                if not rows:
+                    continue
                 lo = [table.floats("bin_low")[i] for i in rows]
                 hi = [table.floats("bin_high")[i] for i in rows]
                 y = [table.floats(y_name)[i] for i in rows]
                 name = label if time is None else f"{label}, t = {format_time(time)}"
+                if over and table.has("fraction"):
+                    share = sum(table.floats("fraction")[i] for i in over)
+                    if share > 0:
+                        name += f" ({share:.1%} ≥ {table.floats('bin_low')[over[0]]:g} m/s)"
                 one_curve = time is None or len(groups) == 1
-                color = self.colors[label] if one_curve or self.several else cmap(k / max(1, len(groups) - 1))
+                color = self.colors[label] if one_curve or self.several else time_color(cmap, k, len(groups))
                 style = "-" if not self.several or k == len(groups) - 1 else ":"
                 if len(found) == 1 and one_curve:
                     ax.stairs(y, lo + [hi[-1]], fill=True, alpha=0.3, color=color)
@@ -394,7 +406,7 @@ class Plotter:
         if note:
             ax.set_title(note if len(note) <= 110 else note[:107] + "...", fontsize=8, color="0.35")
         ax.set_ylim(bottom=0)
-        if len(series) > 1:
+        if len(series) > 1 or any("≥" in n for n in series):
             ax.legend()
         self.save(fig, "speed_histogram.png", "Particle speeds: speed_histogram.csv", "histogram",
                   [{"quantity": "speed", "unit": "m/s", "series": series}])
@@ -422,7 +434,10 @@ class Plotter:
         panels = []
         cmap = self.plt.get_cmap("viridis")
         for ax, (label, table, h_name, c_name) in zip(axes, found):
-            groups = split_by_time(table)
+            # A block per requested time (sensor.film_distribution); `time` is
+            # the output time that sampled it.
+            by = "requested_time" if table.has("requested_time") else "time"
+            groups = split_by_time(table, by)
             series = []
             for k, (time, rows) in enumerate(groups):
                 h = [table.floats(h_name)[i] * factor for i in rows]
@@ -430,8 +445,15 @@ class Plotter:
                 pairs = sorted((a, b) for a, b in zip(h, c) if math.isfinite(a) and math.isfinite(b))
                 if not pairs:
                     continue
-                color = cmap(k / max(1, len(groups) - 1)) if len(groups) > 1 else self.colors[label]
+                color = (self.colors[label] if len(groups) == 1 else time_color(cmap, k, len(groups))
+                         if len(groups) <= 12 else time_value_color(cmap, time, groups))
                 name = "final" if time is None else f"t = {format_time(time)}"
+                if by == "requested_time" and table.has("time"):
+                    sampled = table.floats("time")[rows[0]]
+                    if math.isfinite(sampled) and abs(sampled - time) > 1e-9 * max(abs(time), 1e-300):
+                        name += f" (sampled at {format_time(sampled)})"
+                # The empirical CDF: 0 below the thinnest film, then a step at each value.
+                pairs.insert(0, (pairs[0][0], 0.0))
                 ax.step([a for a, _ in pairs], [b for _, b in pairs], where="post", color=color, lw=1.5, label=name)
                 series.append(name)
             ax.set_xlabel(axis_label("film thickness h0", shown))
@@ -656,15 +678,20 @@ def duration_bins(lo, hi, dts):
     return start + width * np.arange(n + 1)
 
 
-def split_by_time(table):
-    """[(time or None, row indices)] in file order: one group per value of a
-    `time` column, or one group of all rows without one."""
-    if not table.has("time"):
+def split_by_time(table, column="time"):
+    """[(time or None, row indices)] by increasing time: one group per value of
+    the column, or one group of all rows without it."""
+    if not table.has(column):
         return [(None, list(range(len(table))))]
     groups = {}
-    for k, t in enumerate(table.floats("time")):
+    for k, t in enumerate(table.floats(column)):
         groups.setdefault(t, []).append(k)
     return sorted(groups.items(), key=lambda item: item[0])
+
+
+def time_color(cmap, k, n):
+    """The k-th of n times on a colour map, without its palest end."""
+    return cmap(0.05 + 0.8 * k / max(1, n - 1))
 
 
 def format_time(t):
@@ -675,9 +702,23 @@ def format_time(t):
 
 
 def add_time_colorbar(plt, fig, ax, cmap, groups):
+    """A colour bar of time for many curves coloured by time_value_color."""
     times = [t for t, _ in groups]
-    mappable = plt.cm.ScalarMappable(cmap=cmap, norm=plt.Normalize(min(times), max(times)))
-    fig.colorbar(mappable, ax=ax, label="time [s]")
+    factor, shown = display_scale("s", times)
+    mappable = plt.cm.ScalarMappable(cmap=truncated(cmap), norm=plt.Normalize(min(times) * factor,
+                                                                           max(times) * factor))
+    fig.colorbar(mappable, ax=ax, label=f"time [{shown}]")
+
+
+def truncated(cmap):
+    from matplotlib.colors import ListedColormap
+    return ListedColormap([cmap(0.05 + 0.8 * k / 255) for k in range(256)])
+
+
+def time_value_color(cmap, t, groups):
+    times = [g for g, _ in groups]
+    span = max(times) - min(times)
+    return truncated(cmap)((t - min(times)) / span if span > 0 else 0.0)
 
 
 def resolved_config(run_dir):

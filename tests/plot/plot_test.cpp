@@ -91,19 +91,27 @@ fs::path short_run(const fs::path& dir, const std::string& name) {
   return out;
 }
 
-// The sensors' files, as their formats are documented, with made-up values.
+// The sensors' files in the formats their READMEs document
+// (plugins/sensor_speed_histogram, plugins/sensor_film_distribution), with
+// made-up values: an overflow row [2.5, inf) in the histogram, and a film time
+// requested at 2.5 ms that the 3 ms output time sampled.
 void write_sensor_files(const fs::path& run) {
   std::ofstream speed(run / "speed_histogram.csv");
-  speed << "# sensor.speed_histogram: 2000 particles at t = 0.003 s\n# bins of 0.5 m/s\n"
-           "bin_low,bin_high,count,fraction,probability_density\n";
+  speed << "# sensor.speed_histogram: samples=2050 (particle speeds); the last row (bin_high=inf) counts speeds >= "
+           "2.5 m/s (overflow)\nbin_low,bin_high,count,fraction,probability_density\n";
   const int counts[] = {100, 300, 1000, 500, 100};
   for (int k = 0; k < 5; ++k)
-    speed << 0.5 * k << "," << 0.5 * (k + 1) << "," << counts[k] << "," << counts[k] / 2000.0 << ","
-          << counts[k] / 2000.0 / 0.5 << "\n";
+    speed << 0.5 * k << "," << 0.5 * (k + 1) << "," << counts[k] << "," << counts[k] / 2050.0 << ","
+          << counts[k] / 2050.0 / 0.5 << "\n";
+  speed << "2.5,inf,50," << 50 / 2050.0 << ",nan\n";
   std::ofstream cdf(run / "film_thickness_cdf.csv");
-  cdf << "time,h0,cdf\n";
-  for (double t : {0.001, 0.002, 0.003})
-    for (int k = 1; k <= 20; ++k) cdf << t << "," << 1e-6 * k * t / 0.001 << "," << k / 20.0 << "\n";
+  cdf << "# sensor.film_distribution: per requested time the particles' h0 sorted, cdf = rank / N\n"
+         "requested_time,time,h0,cdf\n";
+  const double blocks[][2] = {{0.001, 0.001}, {0.002, 0.002}, {0.0025, 0.003}};
+  for (const auto& b : blocks)
+    for (int k = 1; k <= 20; ++k) {
+      cdf << b[0] << "," << b[1] << "," << 1e-6 * k * b[1] / 0.001 << "," << k / 20.0 << "\n";
+    }
   std::ofstream phi(run / "solid_fraction_rz.csv");
   phi << "r_low,r_high,z_low,z_high,solid_fraction\n";
   for (int i = 0; i < 8; ++i)
@@ -212,7 +220,8 @@ TEST(Plot, OneRunGetsEveryFigureItsFilesAllow) {
   expect_drawn_pngs(sensors, dir);
   manifest = json::parse(slurp(dir / "all" / "manifest.json"));
   EXPECT_EQ(panel(manifest, "film_thickness_cdf.png", "film_thickness_cdf")["series"],
-            json::array({"t = 1 ms", "t = 2 ms", "t = 3 ms"}));
+            json::array({"t = 1 ms", "t = 2 ms", "t = 2.5 ms (sampled at 3 ms)"}));
+  EXPECT_EQ(panel(manifest, "speed_histogram.png", "speed")["series"], json::array({"dry (2.4% ≥ 2.5 m/s)"}));
 }
 
 TEST(Plot, SeveralRunsOverlayOneChartPerQuantity) {
