@@ -35,6 +35,7 @@ import math
 import os
 import re
 import sys
+import textwrap
 
 # Columns of timeseries.csv by page, in the order drawn. A column not named here
 # is placed by its name (see group_of); every column appears on some page.
@@ -404,7 +405,8 @@ class Plotter:
                      ha="left", fontsize=11)
         note = next((c for _, t in found for c in t.comments if c), "") if len(found) == 1 else ""
         if note:
-            ax.set_title(note if len(note) <= 110 else note[:107] + "...", fontsize=8, color="0.35")
+            ax.set_title(textwrap.fill(textwrap.shorten(note, 260, placeholder=" ..."), 130), fontsize=7,
+                         color="0.35")
         ax.set_ylim(bottom=0)
         if len(series) > 1 or any("≥" in n for n in series):
             ax.legend()
@@ -454,14 +456,16 @@ class Plotter:
                         name += f" (sampled at {format_time(sampled)})"
                 # The empirical CDF: 0 below the thinnest film, then a step at each value.
                 pairs.insert(0, (pairs[0][0], 0.0))
-                ax.step([a for a, _ in pairs], [b for _, b in pairs], where="post", color=color, lw=1.5, label=name)
+                # Earlier times wider: a curve equal to a later one still shows beneath it.
+                ax.step([a for a, _ in pairs], [b for _, b in pairs], where="post", color=color, label=name,
+                        lw=1.3 + 2.0 * (len(groups) - 1 - k) / max(1, len(groups) - 1) if len(groups) <= 12 else 1.2)
                 series.append(name)
             ax.set_xlabel(axis_label("film thickness h0", shown))
             ax.set_ylabel("fraction of particles ≤ h0")
             ax.set_ylim(-0.02, 1.02)
             ax.set_title(label)
             if 1 < len(series) <= 12:
-                ax.legend(loc="lower right")
+                ax.legend(loc="best")
             elif len(series) > 12:
                 add_time_colorbar(self.plt, fig, ax, cmap, groups)
             panels.append({"quantity": "film_thickness_cdf", "unit": "m", "run": label, "series": series})
