@@ -81,8 +81,7 @@ inline TimeWindow window_from(const nlohmann::json& params) {
   const auto stop = params.find("stop");
   if (stop != params.end()) w.stop = stop->get<double>();
   if (!(w.stop >= w.start)) {
-    throw std::invalid_argument(
-        fmt::format("params/stop: must be >= start ({} s), got {} s", w.start, w.stop));
+    throw std::invalid_argument(fmt::format("params/stop: must be >= start ({} s), got {} s", w.start, w.stop));
   }
   return w;
 }
@@ -147,9 +146,12 @@ inline std::string instance_suffix(const char* instance_name, const char* plugin
   if (name.empty() || name == plugin_id) return "";
   std::string suffix = "_";
   for (const char c : name) {
-    if ((c >= 'a' && c <= 'z') || (c >= '0' && c <= '9')) suffix += c;
-    else if (c >= 'A' && c <= 'Z') suffix += static_cast<char>(c - 'A' + 'a');
-    else suffix += '_';
+    if ((c >= 'a' && c <= 'z') || (c >= '0' && c <= '9'))
+      suffix += c;
+    else if (c >= 'A' && c <= 'Z')
+      suffix += static_cast<char>(c - 'A' + 'a');
+    else
+      suffix += '_';
   }
   return suffix;
 }

@@ -117,9 +117,10 @@ class ContactDurationSensor final : public Plugin {
     if (seen < following_) {
       lost_ += following_ - seen;
       if (!warned_lost_) {
-        log_.warn("{} followed contacts vanished from the batch without ending (a partner left the domain?); they are "
-                  "counted as lost and not reported",
-                  following_ - seen);
+        log_.warn(
+            "{} followed contacts vanished from the batch without ending (a partner left the domain?); they are "
+            "counted as lost and not reported",
+            following_ - seen);
         warned_lost_ = true;
       }
     }

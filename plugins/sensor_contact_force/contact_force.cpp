@@ -25,8 +25,7 @@ constexpr const char* kId = "sensor.contact_force";
 
 class ContactForceSensor final : public Plugin {
  public:
-  explicit ContactForceSensor(const CreateArgs& args)
-      : suffix_(sensor::instance_suffix(args.instance_name, kId)) {
+  explicit ContactForceSensor(const CreateArgs& args) : suffix_(sensor::instance_suffix(args.instance_name, kId)) {
     const auto p = parse_params(args);
     every_ = param<std::int64_t>(p, "every");
     if (every_ < 1) throw std::invalid_argument(fmt::format("params/every: expected an integer >= 1, got {}", every_));

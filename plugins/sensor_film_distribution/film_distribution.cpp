@@ -40,7 +40,8 @@ class FilmDistributionSensor final : public Plugin {
       if (!(times_[k] >= 0.0))
         throw std::invalid_argument(fmt::format("params/times/{}: must be >= 0, got {}", k, times_[k]));
       if (k > 0 && !(times_[k] > times_[k - 1]))
-        throw std::invalid_argument(fmt::format("params/times/{}: times must increase: {} after {}", k, times_[k], times_[k - 1]));
+        throw std::invalid_argument(
+            fmt::format("params/times/{}: times must increase: {} after {}", k, times_[k], times_[k - 1]));
     }
   }
 
@@ -72,7 +73,8 @@ class FilmDistributionSensor final : public Plugin {
     s.requested = requested;
     s.time = out.time;
     s.h0.resize(p.size);
-    for (std::size_t i = 0; i < p.size; ++i) s.h0[i] = liquid::particle_film_thickness(v_liq[i], p.radius[i]);  // Eq. 13
+    for (std::size_t i = 0; i < p.size; ++i)
+      s.h0[i] = liquid::particle_film_thickness(v_liq[i], p.radius[i]);  // Eq. 13
     std::sort(s.h0.begin(), s.h0.end());
     return s;
   }

@@ -82,15 +82,19 @@ inline double add_particle_volumes(const RzGrid& g, const Vec3* x, const double*
     const double v = 4.0 / 3.0 * std::numbers::pi * r * r * r;
     if (points.empty()) {
       const std::int64_t c = g.cell_of(x[p]);
-      if (c >= 0) volume[c] += v;
-      else outside += v;
+      if (c >= 0)
+        volume[c] += v;
+      else
+        outside += v;
       continue;
     }
     const double share = v / static_cast<double>(points.size());
     for (const Vec3& q : points) {
       const std::int64_t c = g.cell_of(x[p] + r * q);
-      if (c >= 0) volume[c] += share;
-      else outside += share;
+      if (c >= 0)
+        volume[c] += share;
+      else
+        outside += share;
     }
   }
   return outside;

@@ -37,14 +37,15 @@ class SolidFractionRzSensor final : public Plugin {
     const Vec3 axis = vec3_param(p, "axis");
     const double length = norm(axis);
     if (!(length > 0.0) || !std::isfinite(length))
-      throw std::invalid_argument(fmt::format("params/axis: must be a non-zero direction, got [{}, {}, {}]", axis.x,
-                                              axis.y, axis.z));
+      throw std::invalid_argument(
+          fmt::format("params/axis: must be a non-zero direction, got [{}, {}, {}]", axis.x, axis.y, axis.z));
     grid_.axis = axis / length;
     grid_.r_max = param<double>(p, "r_max");
     grid_.z_min = param<double>(p, "z_min");
     grid_.z_max = param<double>(p, "z_max");
     if (!(grid_.z_max > grid_.z_min))
-      throw std::invalid_argument(fmt::format("params/z_max: must be > z_min ({} m), got {} m", grid_.z_min, grid_.z_max));
+      throw std::invalid_argument(
+          fmt::format("params/z_max: must be > z_min ({} m), got {} m", grid_.z_min, grid_.z_max));
     grid_.nr = param<std::int32_t>(p, "nr");
     grid_.nz = param<std::int32_t>(p, "nz");
     assignment_ = param<std::string>(p, "assignment");
@@ -52,7 +53,8 @@ class SolidFractionRzSensor final : public Plugin {
       resolution_ = param<int>(p, "subsample_resolution");
       points_ = sensor::sphere_points(resolution_);
     } else if (assignment_ != "centre") {
-      throw std::invalid_argument(fmt::format("params/assignment: expected \"centre\" or \"subsample\", got \"{}\"", assignment_));
+      throw std::invalid_argument(
+          fmt::format("params/assignment: expected \"centre\" or \"subsample\", got \"{}\"", assignment_));
     }
     volume_.assign(grid_.cells(), 0.0);
   }
@@ -91,7 +93,8 @@ class SolidFractionRzSensor final : public Plugin {
     text += "r_low,r_high,z_low,z_high,solid_fraction\n";
     for (std::int32_t i = 0; i < grid_.nr; ++i) {
       for (std::int32_t k = 0; k < grid_.nz; ++k) {
-        const double v = volume_[static_cast<std::size_t>(i) * static_cast<std::size_t>(grid_.nz) + static_cast<std::size_t>(k)];
+        const double v =
+            volume_[static_cast<std::size_t>(i) * static_cast<std::size_t>(grid_.nz) + static_cast<std::size_t>(k)];
         for (const double e : {grid_.r_edge(i), grid_.r_edge(i + 1), grid_.z_edge(k), grid_.z_edge(k + 1)}) {
           sensor::put_number(text, e);
           text += ',';
@@ -111,7 +114,7 @@ class SolidFractionRzSensor final : public Plugin {
   sensor::RzGrid grid_;
   std::string assignment_;
   int resolution_ = 0;
-  std::vector<Vec3> points_;   // Eq. (3b)'s unit-sphere points; empty: centre assignment
+  std::vector<Vec3> points_;    // Eq. (3b)'s unit-sphere points; empty: centre assignment
   std::vector<double> volume_;  // per cell, summed over samples, m^3
   double outside_ = 0.0;        // m^3, summed over samples
 };

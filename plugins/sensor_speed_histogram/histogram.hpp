@@ -24,17 +24,20 @@ class Histogram {
   // n equal bins on [0, max): e_k = k max / n (the last edge exactly max).
   static std::vector<double> equal_edges(std::int64_t n, double max) {
     std::vector<double> e(static_cast<std::size_t>(n) + 1);
-    for (std::int64_t k = 0; k <= n; ++k) e[static_cast<std::size_t>(k)] = max * static_cast<double>(k) / static_cast<double>(n);
+    for (std::int64_t k = 0; k <= n; ++k)
+      e[static_cast<std::size_t>(k)] = max * static_cast<double>(k) / static_cast<double>(n);
     e.back() = max;
     return e;
   }
 
   // Refuses edges that do not increase, naming params/<key>/<index>.
   static void check_edges(const std::vector<double>& e, const char* key) {
-    if (e.size() < 2) throw std::invalid_argument(fmt::format("params/{}: needs at least 2 edges, got {}", key, e.size()));
+    if (e.size() < 2)
+      throw std::invalid_argument(fmt::format("params/{}: needs at least 2 edges, got {}", key, e.size()));
     for (std::size_t k = 1; k < e.size(); ++k)
       if (!(e[k] > e[k - 1]))
-        throw std::invalid_argument(fmt::format("params/{}/{}: edges must increase: {:.17g} after {:.17g}", key, k, e[k], e[k - 1]));
+        throw std::invalid_argument(
+            fmt::format("params/{}/{}: edges must increase: {:.17g} after {:.17g}", key, k, e[k], e[k - 1]));
   }
 
   void add(double v) {

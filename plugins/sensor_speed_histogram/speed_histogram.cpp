@@ -29,8 +29,11 @@ class SpeedHistogramSensor final : public Plugin {
     sampling_ = sensor::WindowedSampling(sensor::window_from(p));
     const bool has_edges = p.contains("edges"), has_bins = p.contains("bins"), has_max = p.contains("max_speed");
     if (has_edges && (has_bins || has_max)) {
-      throw std::invalid_argument(fmt::format("params: give either edges or bins and max_speed, not both; found edges and {}",
-                                              has_bins && has_max ? "bins and max_speed" : has_bins ? "bins" : "max_speed"));
+      throw std::invalid_argument(fmt::format(
+          "params: give either edges or bins and max_speed, not both; found edges and {}", has_bins && has_max
+                                                                                               ? "bins and max_speed"
+                                                                                           : has_bins ? "bins"
+                                                                                                      : "max_speed"));
     }
     std::vector<double> edges;
     if (has_edges) {
@@ -38,9 +41,12 @@ class SpeedHistogramSensor final : public Plugin {
       sensor::Histogram::check_edges(edges, "edges");
     } else {
       if (!has_bins || !has_max) {
-        throw std::invalid_argument(fmt::format("params: give bins and max_speed (equal bins on [0, max_speed)), or edges; "
-                                                "found {}",
-                                                has_bins ? "bins without max_speed" : has_max ? "max_speed without bins" : "neither"));
+        throw std::invalid_argument(
+            fmt::format("params: give bins and max_speed (equal bins on [0, max_speed)), or edges; "
+                        "found {}",
+                        has_bins  ? "bins without max_speed"
+                        : has_max ? "max_speed without bins"
+                                  : "neither"));
       }
       edges = sensor::Histogram::equal_edges(param<std::int64_t>(p, "bins"), param<double>(p, "max_speed"));
     }

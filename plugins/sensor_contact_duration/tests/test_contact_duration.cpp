@@ -142,7 +142,7 @@ json wet_impact(const std::filesystem::path& dir, bool sensor_first) {
 }
 
 struct WetRun {
-  double rupture_step_time = 0.0;   // time of the step at which the bridge ruptured
+  double rupture_step_time = 0.0;         // time of the step at which the bridge ruptured
   double gap_before = 0.0, gap_at = 0.0;  // the gaps of the step before and of that step
   double h_rup = 0.0;
   double solid = 0.0, interaction = 0.0;
@@ -192,7 +192,8 @@ TEST(ContactDuration, WetImpactLastsUntilTheBridgeRupturesInEitherPipelineOrder)
   // linear within a step, head-on); 1e-9 s covers the rounding of gaps of
   // ~3e-4 m (1e-19 m / 0.36 m/s is ~1e-18 s) many times over.
   const double dt = 1e-6;
-  const double crossing = after.rupture_step_time - dt * (after.gap_at - after.h_rup) / (after.gap_at - after.gap_before);
+  const double crossing =
+      after.rupture_step_time - dt * (after.gap_at - after.h_rup) / (after.gap_at - after.gap_before);
   const auto file = st::read_csv(after.dir / "out" / "contact_durations.csv");
   ASSERT_EQ(file.rows.size(), 1u);
   const auto& row = file.rows[0];
@@ -301,6 +302,6 @@ TEST(ContactDuration, BadInputNamesTheJsonPath) {
 }
 
 TEST(ContactDuration, DescriptorSchemaAndReadme) {
-  granula::contact::testing::expect_descriptor_schema_and_readme(
-      "sensor_contact_duration", "sensor.contact_duration", granula::kRoleProcess | granula::kRoleWriter);
+  granula::contact::testing::expect_descriptor_schema_and_readme("sensor_contact_duration", "sensor.contact_duration",
+                                                                 granula::kRoleProcess | granula::kRoleWriter);
 }

@@ -97,7 +97,7 @@ TEST(ContactTracker, TouchingAgainInsideTheBridgeIsOneInteraction) {
   EXPECT_FALSE(gs::track_pair(rec, 1e-7, -1e-3, bridge, 0.004, kDt, e));
   EXPECT_TRUE(gs::track_pair(rec, 2e-5, -1e-3, bridge, 0.005, kDt, e));  // past h_rup
   EXPECT_EQ(e.overlaps, 2);
-  EXPECT_DOUBLE_EQ(e.t_end_solid, 0.0019);  // the first overlap's end
+  EXPECT_DOUBLE_EQ(e.t_end_solid, 0.0019);      // the first overlap's end
   EXPECT_EQ(e.t_end_interaction, 0.005 - kDt);  // clamped to the step
   // A bridge that forms during the overlap makes the contact wet too.
   double rec2[L::kWidth] = {};

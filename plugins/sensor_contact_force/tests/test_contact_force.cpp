@@ -130,15 +130,18 @@ TEST(ContactForceSensor, WetPourMatchesTheKernelsForceTotalsLessGravity) {
   // missing term (a capillary force is ~1e-4 N) would be off by far more.
   const auto dir = granula::test::scratch_dir("pour");
   json doc = granula::test::wet_pour_scene(dir);
-  doc["liquids"] = json::array({{{"name", "water"}, {"density", 1000}, {"surface_tension", 0.07575},
-                                 {"viscosity", 1.01e-3}, {"contact_angle", 28.65}}});
-  doc["pipeline"] = json::array(
-      {gravity(),
-       {{"plugin", "contact.hertz_mindlin"},
-        {"params", {{"restitution", 0.73}, {"friction", 0.456}, {"rolling_model", "none"}}}},
-       {{"plugin", "liquid.bridges"}, {"params", {{"liquid", "water"}, {"initial_liquid_volume", 1e-9}}}},
-       {{"plugin", "liquid.capillary_israelachvili"}, {"params", {{"liquid", "water"}}}},
-       sensor(1)});
+  doc["liquids"] = json::array({{{"name", "water"},
+                                 {"density", 1000},
+                                 {"surface_tension", 0.07575},
+                                 {"viscosity", 1.01e-3},
+                                 {"contact_angle", 28.65}}});
+  doc["pipeline"] =
+      json::array({gravity(),
+                   {{"plugin", "contact.hertz_mindlin"},
+                    {"params", {{"restitution", 0.73}, {"friction", 0.456}, {"rolling_model", "none"}}}},
+                   {{"plugin", "liquid.bridges"}, {"params", {{"liquid", "water"}, {"initial_liquid_volume", 1e-9}}}},
+                   {{"plugin", "liquid.capillary_israelachvili"}, {"params", {{"liquid", "water"}}}},
+                   sensor(1)});
   auto sim = granula::test::build(doc, dir);
   double most_in_contact = 0.0;
   for (int s = 1; s <= 2000; ++s) {

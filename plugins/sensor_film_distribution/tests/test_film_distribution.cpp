@@ -41,7 +41,7 @@ double eq13(double v_liq, double r) {
 struct Pellet {
   double r, v_liq;
 };
-const std::vector<Pellet> kPellets = {{2.1e-3, 1e-9}, {1.0e-3, 0.0}, {3.0e-3, 1e-12}, {2.1e-3, 5e-11},
+const std::vector<Pellet> kPellets = {{2.1e-3, 1e-9},  {1.0e-3, 0.0},   {3.0e-3, 1e-12}, {2.1e-3, 5e-11},
                                       {1.5e-3, 2e-10}, {2.5e-3, 5e-11}, {2.1e-3, 5e-11}, {1.2e-3, 3e-9}};
 
 json scene(const std::filesystem::path& dir, std::uint64_t steps) {
@@ -107,11 +107,12 @@ TEST(FilmDistribution, EachTimeIsSampledAtTheFirstOutputTimeAtOrAfterIt) {
   // Requested 0, 2.5 ms (sampled at the 3 ms output) and 1 s (never reached).
   const auto dir = granula::test::scratch_dir("times");
   json doc = scene(dir, 60);
-  doc["pipeline"] = json::array({kBridges,
-                                 {{"plugin", "process.coating_drying"},
-                                  {"params", {{"drying_rate", 1e-9}, {"wall_drying_rate", 0.0},
-                                              {"loading_coefficient", 0.4}, {"liquid_density", 1000.0}}}},
-                                 film_sensor({{"times", {0.0, 2.5e-3, 1.0}}})});
+  doc["pipeline"] = json::array(
+      {kBridges,
+       {{"plugin", "process.coating_drying"},
+        {"params",
+         {{"drying_rate", 1e-9}, {"wall_drying_rate", 0.0}, {"loading_coefficient", 0.4}, {"liquid_density", 1000.0}}}},
+       film_sensor({{"times", {0.0, 2.5e-3, 1.0}}})});
   auto sim = granula::test::build(doc, dir);
   const auto file = dir / "out" / "film_thickness_cdf.csv";
   std::vector<std::vector<double>> expected;
@@ -166,6 +167,6 @@ TEST(FilmDistribution, BadInputNamesTheJsonPath) {
 }
 
 TEST(FilmDistribution, DescriptorSchemaAndReadme) {
-  granula::contact::testing::expect_descriptor_schema_and_readme("sensor_film_distribution",
-                                                                 "sensor.film_distribution", granula::kRoleWriter);
+  granula::contact::testing::expect_descriptor_schema_and_readme("sensor_film_distribution", "sensor.film_distribution",
+                                                                 granula::kRoleWriter);
 }

@@ -69,7 +69,7 @@ TEST(RzGrid, CoordinatesCellsAndVolumes) {
   g.z_max = 0.3;
   g.nr = 3;
   g.nz = 4;
-  const Vec3 side = Vec3{0.0, 0.0, 1.0};                      // perpendicular to the axis
+  const Vec3 side = Vec3{0.0, 0.0, 1.0};                                    // perpendicular to the axis
   EXPECT_EQ(g.cell_of(g.origin + 0.25 * g.axis + 0.15 * side), 1 * 4 + 3);  // r 0.15: ring 1; z 0.25: layer 3
   EXPECT_EQ(g.cell_of(g.origin - 0.05 * g.axis + 0.05 * side), 0 * 4 + 0);
   EXPECT_EQ(g.cell_of(g.origin + 0.25 * g.axis + 0.31 * side), -1);  // r >= r_max
@@ -108,7 +108,7 @@ std::vector<granula::test::Particle> lattice() {
 }
 
 json lattice_grid(const std::string& assignment) {
-  return {{"r_max", 0.03}, {"z_min", 0.0}, {"z_max", 0.02}, {"nr", 3}, {"nz", 2}, {"assignment", assignment},
+  return {{"r_max", 0.03},  {"z_min", 0.0}, {"z_max", 0.02}, {"nr", 3}, {"nz", 2}, {"assignment", assignment},
           {"start", 0.001}, {"stop", 0.004}};
 }
 
@@ -190,8 +190,8 @@ TEST(SolidFractionRz, UniformRandomFillGivesTheMeanFractionWithinItsSamplingErro
   for (const std::string assignment : {"centre", "subsample"}) {
     const auto dir = granula::test::scratch_dir(assignment);
     json doc = scene(dir, ps, 1e-4, 10);
-    doc["pipeline"] = json::array(
-        {rz_sensor({{"r_max", r_max}, {"z_min", 0.0}, {"z_max", z_max}, {"nr", nr}, {"nz", nz}, {"assignment", assignment}})});
+    doc["pipeline"] = json::array({rz_sensor(
+        {{"r_max", r_max}, {"z_min", 0.0}, {"z_max", z_max}, {"nr", nr}, {"nz", nz}, {"assignment", assignment}})});
     auto sim = granula::test::build(doc, dir);
     run_outputs(*sim, 10, 5);  // 3 samples of the same state
     const auto f = st::read_csv(dir / "out" / "solid_fraction_rz.csv");
@@ -200,7 +200,8 @@ TEST(SolidFractionRz, UniformRandomFillGivesTheMeanFractionWithinItsSamplingErro
     double weighted = 0.0, mean = 0.0, inverse_volumes = 0.0;
     for (std::size_t row = 0; row < f.rows.size(); ++row) {
       const double r0 = f.rows[row][f.column("r_low")], r1 = f.rows[row][f.column("r_high")];
-      const double v_cell = kPi * (r1 * r1 - r0 * r0) * (f.rows[row][f.column("z_high")] - f.rows[row][f.column("z_low")]);
+      const double v_cell =
+          kPi * (r1 * r1 - r0 * r0) * (f.rows[row][f.column("z_high")] - f.rows[row][f.column("z_low")]);
       weighted += fraction(f, row) * v_cell;
       mean += fraction(f, row) / (nr * nz);
       inverse_volumes += 1.0 / (v_region * v_cell);
@@ -280,6 +281,6 @@ TEST(SolidFractionRz, BadInputNamesTheJsonPath) {
 }
 
 TEST(SolidFractionRz, DescriptorSchemaAndReadme) {
-  granula::contact::testing::expect_descriptor_schema_and_readme("sensor_solid_fraction_rz",
-                                                                 "sensor.solid_fraction_rz", granula::kRoleWriter);
+  granula::contact::testing::expect_descriptor_schema_and_readme("sensor_solid_fraction_rz", "sensor.solid_fraction_rz",
+                                                                 granula::kRoleWriter);
 }

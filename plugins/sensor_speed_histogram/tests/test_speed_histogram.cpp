@@ -117,7 +117,8 @@ TEST(SpeedHistogram, OnlyOutputTimesInTheWindowCountAndTheFileAppearsWhenItClose
   // output time fills its own bin of width 0.0245 m/s: t_k lands in bin
   // floor(g t_k / 0.0245) = 4k. Window [0.015, 0.035]: t = 0.02 and 0.03 only.
   const auto dir = granula::test::scratch_dir("window");
-  granula::test::write_particles_csv(dir / "p.csv", {{{0, 0, 0.05}, {}, {}, kRadius}, {{0.02, 0, 0.05}, {}, {}, kRadius}});
+  granula::test::write_particles_csv(dir / "p.csv",
+                                     {{{0, 0, 0.05}, {}, {}, kRadius}, {{0.02, 0, 0.05}, {}, {}, kRadius}});
   json doc = free_scene(1e-4, 500, 0.01);
   doc["particles"] = json::array({{{"type", "csv"}, {"file", "p.csv"}, {"species", "p"}}});
   doc["pipeline"] = json::array({{{"plugin", "body.gravity"}, {"params", {{"g", {0, 0, -9.81}}}}},
@@ -169,8 +170,10 @@ TEST(SpeedHistogram, BadInputNamesTheJsonPath) {
   st::expect_refused(histogram({{"bins", 0}, {"max_speed", 1.0}}), dir, {"/pipeline/0/params/bins"});
   st::expect_refused(histogram({{"bins", 10}, {"max_speed", -1.0}}), dir, {"/pipeline/0/params/max_speed"});
   st::expect_refused(histogram({{"edges", {0.0, -1.0}}}), dir, {"/pipeline/0/params/edges/1"});
-  st::expect_refused(histogram({{"edges", {0.0, 1.0, 0.5}}}), dir, {"/pipeline/0/params", "params/edges/2", "increase"});
-  st::expect_refused(histogram({{"edges", {0.0, 1.0}}, {"bins", 5}}), dir, {"/pipeline/0/params", "either edges or bins"});
+  st::expect_refused(histogram({{"edges", {0.0, 1.0, 0.5}}}), dir,
+                     {"/pipeline/0/params", "params/edges/2", "increase"});
+  st::expect_refused(histogram({{"edges", {0.0, 1.0}}, {"bins", 5}}), dir,
+                     {"/pipeline/0/params", "either edges or bins"});
   st::expect_refused(histogram({{"bins", 5}}), dir, {"/pipeline/0/params", "bins without max_speed"});
   st::expect_refused(histogram(json::object()), dir, {"/pipeline/0/params", "found neither"});
   st::expect_refused(histogram({{"bins", 5}, {"max_speed", 1.0}, {"file", "timeseries.csv"}}), dir,
