@@ -32,15 +32,20 @@ add_executable(granula cli/main.cpp)
 target_link_libraries(granula PRIVATE granula_kernel)
 # Plugins are found relative to the executable: <bin>/../lib/granula/plugins.
 
-# `granula plot` runs tools/granula_plot.py, looked up at <bin>/../share/granula
-# (copied there in the build tree, installed there) and then in the source tree.
+# `granula plot` runs tools/granula_plot.py (with its helper module beside it),
+# looked up at <bin>/../share/granula (copied there in the build tree, installed
+# there) and then in the source tree.
 set(plot_script "${CMAKE_SOURCE_DIR}/tools/granula_plot.py")
-set(plot_script_copy "${CMAKE_BINARY_DIR}/share/granula/granula_plot.py")
-add_custom_command(OUTPUT "${plot_script_copy}"
-  COMMAND "${CMAKE_COMMAND}" -E copy "${plot_script}" "${plot_script_copy}"
-  DEPENDS "${plot_script}" VERBATIM)
-add_custom_target(granula_plot_script DEPENDS "${plot_script_copy}")
+set(plot_files "${plot_script}" "${CMAKE_SOURCE_DIR}/tools/granula_plot_data.py")
+set(plot_copies "")
+foreach(file IN LISTS plot_files)
+  get_filename_component(name "${file}" NAME)
+  set(copy "${CMAKE_BINARY_DIR}/share/granula/${name}")
+  add_custom_command(OUTPUT "${copy}" COMMAND "${CMAKE_COMMAND}" -E copy "${file}" "${copy}" DEPENDS "${file}" VERBATIM)
+  list(APPEND plot_copies "${copy}")
+endforeach()
+add_custom_target(granula_plot_script DEPENDS ${plot_copies})
 add_dependencies(granula granula_plot_script)
 set_property(SOURCE cli/command_plot.cpp APPEND PROPERTY COMPILE_DEFINITIONS
   GRANULA_PLOT_SOURCE_SCRIPT="${plot_script}")
-install(FILES "${plot_script}" DESTINATION share/granula)
+install(FILES ${plot_files} DESTINATION share/granula)

@@ -318,6 +318,8 @@ TEST(Plot, TheScriptIsFoundBesideTheExecutable) {
   if (fs::exists(beside)) {
     EXPECT_EQ(fs::weakly_canonical(script), fs::weakly_canonical(beside));
   }
-  EXPECT_EQ(slurp(script), slurp(fs::path(GRANULA_SOURCE_DIR) / "tools" / "granula_plot.py"))
-      << "the copy beside the executable is stale";
+  for (const char* file : {"granula_plot.py", "granula_plot_data.py"}) {
+    EXPECT_EQ(slurp(script.parent_path() / file), slurp(fs::path(GRANULA_SOURCE_DIR) / "tools" / file))
+        << file << ": the copy beside the executable is missing or stale";
+  }
 }
