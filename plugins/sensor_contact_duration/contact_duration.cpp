@@ -72,6 +72,7 @@ class ContactDurationSensor final : public Plugin {
     obs_solid_ = d.observable(("mean_contact_duration" + suffix_).c_str(), "s");
     obs_interaction_ = d.observable(("mean_interaction_duration" + suffix_).c_str(), "s");
     obs_ended_ = d.observable(("contacts_ended" + suffix_).c_str(), "1");
+    obs_impact_ = d.observable(("mean_impact_speed" + suffix_).c_str(), "m/s");
   }
 
   void setup(const SetupContext& ctx) override {
@@ -134,6 +135,7 @@ class ContactDurationSensor final : public Plugin {
     sink.set(obs_solid_, ended_ > 0 ? solid_sum_ / n : 0.0);
     sink.set(obs_interaction_, ended_ > 0 ? interaction_sum_ / n : 0.0);
     sink.set(obs_ended_, n);
+    sink.set(obs_impact_, ended_ > 0 ? impact_sum_ / n : 0.0);
   }
 
   // The output folder is the one setup() named (SetupContext::output_dir).
@@ -150,7 +152,8 @@ class ContactDurationSensor final : public Plugin {
         "# sensor.contact_duration: particle-particle contacts that started in {} s; ended {} (wet {}); still "
         "followed at the end of the run (not listed) {}; lost {}\n",
         window_.text(), ended_, wet_, following_, lost_);
-    head += "i,j,t_start,t_end_solid,t_end_interaction,solid_duration,interaction_duration,wet,overlaps\n";
+    head +=
+        "i,j,t_start,t_end_solid,t_end_interaction,solid_duration,interaction_duration,wet,overlaps,impact_speed\n";
     const std::filesystem::path path = output_dir_ / file_;
     if (path.has_parent_path()) std::filesystem::create_directories(path.parent_path());
     writer::AtomicFile file(path);
@@ -176,6 +179,7 @@ class ContactDurationSensor final : public Plugin {
     wet_ += row.e.wet;
     solid_sum_ += row.e.t_end_solid - row.e.t_start;
     interaction_sum_ += row.e.t_end_interaction - row.e.t_start;
+    impact_sum_ += row.e.impact_speed;
     rows_.push_back(row);
   }
 
@@ -202,7 +206,9 @@ class ContactDurationSensor final : public Plugin {
         sensor::put_number(text_, v);
         text_ += ',';
       }
-      fmt::format_to(std::back_inserter(text_), "{},{}\n", r.e.wet ? 1 : 0, r.e.overlaps);
+      fmt::format_to(std::back_inserter(text_), "{},{},", r.e.wet ? 1 : 0, r.e.overlaps);
+      sensor::put_number(text_, r.e.impact_speed);
+      text_ += '\n';
     }
     if (std::fwrite(text_.data(), 1, text_.size(), part_) != text_.size() || std::fflush(part_) != 0)
       throw std::runtime_error(fmt::format("cannot write {}", part_path(root).string()));
@@ -215,13 +221,13 @@ class ContactDurationSensor final : public Plugin {
   sensor::TimeWindow window_;
   bool read_bridges_ = true;
   PairHistoryId record_, bridge_;
-  ObservableId obs_solid_, obs_interaction_, obs_ended_;
+  ObservableId obs_solid_, obs_interaction_, obs_ended_, obs_impact_;
   double held_range_ = 0.0;
   std::size_t following_ = 0;  // pairs followed after the last step
   std::uint64_t lost_ = 0;
   bool warned_lost_ = false;
   std::uint64_t ended_ = 0, wet_ = 0;  // in the window
-  double solid_sum_ = 0.0, interaction_sum_ = 0.0;
+  double solid_sum_ = 0.0, interaction_sum_ = 0.0, impact_sum_ = 0.0;
   std::vector<Row> rows_;  // ended, not yet in the .part file
   std::filesystem::path output_dir_;
   std::FILE* part_ = nullptr;

@@ -15,6 +15,9 @@
 //   t_end_solid        the end of that first overlap (gap >= 0 again)
 //   t_end_interaction  dry: t_end_solid; wet: the rupture of the bridge
 //                      (gap > h_rup, Eq. 15, the rule liquid.bridges applies)
+//   impact_speed       v_n = v_rel . n at the first overlapping step: the
+//                      normal approach speed at first touch (for the
+//                      capillary number Ca = eta v / gamma, Eq. 16)
 // A pair that touches again while its bridge holds stays one interaction; the
 // extra overlaps are counted, not timed (`overlaps` counts the first one too).
 //
@@ -39,13 +42,15 @@ struct ContactRecordLayout {
   static constexpr int kWet = 3;       // 1 once a bridge was seen during the interaction
   static constexpr int kOverlaps = 4;  // overlaps in this interaction
   static constexpr int kRupture = 5;   // m, the bridge's rupture distance as last seen
-  static constexpr int kWidth = 6;
+  static constexpr int kImpact = 6;    // m/s, v_n at the first overlapping step
+  static constexpr int kWidth = 7;
 };
 
 enum ContactState : int { kFree = 0, kSolid = 1, kBridged = 2, kTouchingAgain = 3 };
 
 struct EndedInteraction {
   double t_start = 0.0, t_end_solid = 0.0, t_end_interaction = 0.0;
+  double impact_speed = 0.0;  // m/s
   bool wet = false;
   int overlaps = 0;
 };
@@ -84,6 +89,7 @@ inline bool track_pair(double* rec, double gap, double v_n, BridgeView bridge, d
     rec[L::kWet] = bridge.volume > 0.0 ? 1.0 : 0.0;
     rec[L::kOverlaps] = 1.0;
     rec[L::kRupture] = bridge.volume > 0.0 ? bridge.rupture_distance : 0.0;
+    rec[L::kImpact] = v_n;
     return false;
   }
   if (bridge.volume > 0.0) {
@@ -95,6 +101,7 @@ inline bool track_pair(double* rec, double gap, double v_n, BridgeView bridge, d
     ended.t_start = rec[L::kStart];
     ended.t_end_solid = rec[L::kEndSolid];
     ended.t_end_interaction = std::max(t_end_interaction, ended.t_end_solid);
+    ended.impact_speed = rec[L::kImpact];
     ended.wet = rec[L::kWet] != 0.0;
     ended.overlaps = static_cast<int>(rec[L::kOverlaps]);
     for (int c = 0; c < L::kWidth; ++c) rec[c] = 0.0;

@@ -92,6 +92,8 @@ TEST(ContactDuration, DryHertzImpactLastsHertzsContactTime) {
                 observable(*sim, "mean_contact_duration") / t_c - 1.0);
     // Dry: the interaction is the solid contact.
     EXPECT_EQ(observable(*sim, "mean_interaction_duration"), observable(*sim, "mean_contact_duration"));
+    // No force acts before the touch: the impact speed is the closing speed.
+    EXPECT_NEAR(observable(*sim, "mean_impact_speed"), v, 1e-15 * v);
   }
 }
 
@@ -279,6 +281,7 @@ TEST(ContactDuration, DryPourMatchesTheKernelsContactLogAndLeavesThePhysicsAlone
     EXPECT_TRUE(matched) << i << "," << j << " " << t0 << " " << t1;
     EXPECT_EQ(row[file.column("wet")], 0.0);
     EXPECT_EQ(row[file.column("t_end_interaction")], t1);
+    EXPECT_GT(row[file.column("impact_speed")], 0.0);  // approaching at first touch
     late_expected += t0 >= 6e-3 - 0.5 * dt;
   }
   // The second instance: its own record field, window, file and columns.

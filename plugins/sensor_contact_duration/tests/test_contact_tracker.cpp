@@ -44,6 +44,7 @@ TEST(ContactTracker, DryContactEndsWithItsOverlap) {
   EXPECT_EQ(e.t_end_interaction, e.t_end_solid);
   EXPECT_FALSE(e.wet);
   EXPECT_EQ(e.overlaps, 1);
+  EXPECT_EQ(e.impact_speed, 1e-3);  // v_n at the first overlapping step
   for (const double v : rec) EXPECT_EQ(v, 0.0);  // let go: the hold ends
 }
 
