@@ -262,6 +262,16 @@ TEST(ContactDuration, DryPourMatchesTheKernelsContactLogAndLeavesThePhysicsAlone
   // Its cost in the batch: each ended contact stays one step longer (the step
   // it is seen apart), nothing else.
   EXPECT_EQ(with->pair_batch_total() - without->pair_batch_total(), static_cast<std::uint64_t>(ended));
+  double sensor_s = 0.0, total_s = 0.0;
+  for (const auto& slot : with->plugins()) {
+    total_s += slot.seconds;
+    if (slot.instance->library().id() == "sensor.contact_duration") sensor_s += slot.seconds;
+  }
+  std::printf(
+      "dry pour: %g contacts ended; batch %llu pair-steps, +%.2g %%; sensors' wall time %.3g s of the plugins' %.3g "
+      "s\n",
+      ended, static_cast<unsigned long long>(without->pair_batch_total()),
+      100.0 * ended / static_cast<double>(without->pair_batch_total()), sensor_s, total_s);
   with->write_outputs(1, true);
   // Every row is a contact of the kernel's log: same pair, and the
   // interpolated times within the step before the kernel's step times.
