@@ -4,8 +4,8 @@
 // Eq. 13: h0 = cbrt(3 (V_liq + V_dry) / (4 pi)) - r, V_dry = 4/3 pi r^3 from
 // the particle's current (dry) radius, evaluated without cancellation by
 // liquid_common/film.hpp. A writer: each requested time is sampled at the
-// first output time at or after it; the file is written after the last one,
-// or at the end of the run.
+// first output time at or after it (the end of the run counts as one); the
+// file is written after the last one, or at the end of the run.
 #include <granula/granula.hpp>
 
 #include <algorithm>
@@ -61,8 +61,15 @@ class FilmDistributionSensor final : public Plugin {
     if (next_ == times_.size()) write_file(out);
   }
 
+  // The end state is the last output time (timeseries.csv has a row for it):
+  // requested times up to it are sampled there.
   void finish(const OutputContext& out) override {
-    if (!written_) write_file(out);
+    if (written_) return;
+    while (next_ < times_.size() && out.time >= times_[next_] - slack_) {
+      samples_.push_back(sample(out, times_[next_]));
+      ++next_;
+    }
+    write_file(out);
   }
 
  private:

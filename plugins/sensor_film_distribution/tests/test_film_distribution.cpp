@@ -104,41 +104,46 @@ TEST(FilmDistribution, KnownVolumesGiveEq13AndACdfRisingToOne) {
 TEST(FilmDistribution, EachTimeIsSampledAtTheFirstOutputTimeAtOrAfterIt) {
   // The films dry (1e-9 kg/s per particle, clipped at zero) and leave a coating
   // that grows the radius (loading 0.4), so h0 changes from output to output.
-  // Requested 0, 2.5 ms (sampled at the 3 ms output) and 1 s (never reached).
+  // Outputs every 1 ms up to 6 ms, the run ends at 6.5 ms. Requested: 0;
+  // 2.5 ms (sampled at the 3 ms output); 6.2 ms (sampled at the end of the
+  // run, finish()); 1 s (never reached).
   const auto dir = granula::test::scratch_dir("times");
-  json doc = scene(dir, 60);
+  json doc = scene(dir, 65);
   doc["pipeline"] = json::array(
       {kBridges,
        {{"plugin", "process.coating_drying"},
         {"params",
          {{"drying_rate", 1e-9}, {"wall_drying_rate", 0.0}, {"loading_coefficient", 0.4}, {"liquid_density", 1000.0}}}},
-       film_sensor({{"times", {0.0, 2.5e-3, 1.0}}})});
+       film_sensor({{"times", {0.0, 2.5e-3, 6.2e-3, 1.0}}})});
   auto sim = granula::test::build(doc, dir);
   const auto file = dir / "out" / "film_thickness_cdf.csv";
   std::vector<std::vector<double>> expected;
   expected.push_back(expected_h0(*sim));
   std::int32_t frame = 0;
   sim->write_outputs(frame++, false);
-  for (int s = 1; s <= 60; ++s) {
+  for (int s = 1; s <= 65; ++s) {
     sim->step();
-    if (s % 10 != 0) continue;
     if (s == 30) expected.push_back(expected_h0(*sim));
-    sim->write_outputs(frame++, false);
+    if (s % 10 == 0) sim->write_outputs(frame++, false);
   }
   EXPECT_FALSE(std::filesystem::exists(file));  // 1 s is still to come
+  expected.push_back(expected_h0(*sim));
   sim->write_outputs(frame, true);
   const auto f = st::read_csv(file);
-  ASSERT_EQ(f.rows.size(), 2 * kPellets.size());
-  for (std::size_t b = 0; b < 2; ++b) {
-    for (std::size_t k = 0; k < kPellets.size(); ++k) {
-      const auto& row = f.rows[b * kPellets.size() + k];
-      EXPECT_EQ(row[f.column("requested_time")], b == 0 ? 0.0 : 2.5e-3);
-      EXPECT_NEAR(row[f.column("time")], b == 0 ? 0.0 : 3e-3, 1e-15);
+  const std::size_t n = kPellets.size();
+  ASSERT_EQ(f.rows.size(), 3 * n);
+  const double requested[] = {0.0, 2.5e-3, 6.2e-3}, sampled[] = {0.0, 3e-3, 6.5e-3};
+  for (std::size_t b = 0; b < 3; ++b) {
+    for (std::size_t k = 0; k < n; ++k) {
+      const auto& row = f.rows[b * n + k];
+      EXPECT_EQ(row[f.column("requested_time")], requested[b]);
+      EXPECT_NEAR(row[f.column("time")], sampled[b], 1e-15);
       EXPECT_NEAR(row[f.column("h0")], expected[b][k], 1e-12 * expected[b][k]) << b << "," << k;
     }
   }
-  // The sample really is of the later state: the films have dried.
-  EXPECT_LT(f.rows[2 * kPellets.size() - 1][f.column("h0")], f.rows[kPellets.size() - 1][f.column("h0")]);
+  // The samples really are of the later states: the films have dried.
+  EXPECT_LT(f.rows[2 * n - 1][f.column("h0")], f.rows[n - 1][f.column("h0")]);
+  EXPECT_LT(f.rows[3 * n - 1][f.column("h0")], f.rows[2 * n - 1][f.column("h0")]);
   ASSERT_EQ(f.comments.size(), 1u);
   EXPECT_NE(f.comments[0].find("requested 1 s not reached"), std::string::npos) << f.comments[0];
 }
