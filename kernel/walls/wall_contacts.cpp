@@ -171,20 +171,29 @@ void WallSet::mesh_group(std::size_t i, const Wall& wall, std::size_t begin, std
     ++kept;
     (ev.feature == TriangleFeature::kFace ? has_face : has_other) = true;
   }
+  auto held = [&](std::int32_t slot) { return active[slot] && reach.of(slot, true) > reach.range; };
   // Edge and vertex points count only where they are local minima of the
   // distance over the surface (see wall_set.hpp).
   if (has_other)
     for (std::size_t j = 0; j < m; ++j) {
       ThreadScratch::Eval& ev = group[j];
       if (!ev.keep || ev.feature == TriangleFeature::kFace) continue;
+      // A held contact (a liquid bridge) lives until its plugin lets it go:
+      // where a particle crosses a concave edge its old triangle's closest
+      // point stops being a minimum while another triangle's contact is
+      // already active, and dropping it would drop the bridge and its liquid.
+      if (held(ev.slot)) continue;
       const auto k = static_cast<std::size_t>(ev.element - wall.first_element);
       ev.keep = mesh.is_local_minimum(k, ev.feature, xb, ev.point, tol) && !(has_face && mesh.on_boundary(k, ev.feature));
     }
-  // One contact per point: prefer the slot that was active (its history goes on).
+  // One contact per point: prefer the slot that was active (its history goes
+  // on); two held contacts that meet at one point both go on (each holds a
+  // bridge of its own).
   if (kept > 1)
     for (std::size_t b = 1; b < m; ++b) {
       for (std::size_t a = 0; a < b && group[b].keep; ++a) {
         if (!group[a].keep || norm2(group[a].point - group[b].point) > tol * tol) continue;
+        if (held(group[a].slot) && held(group[b].slot)) continue;
         if (!active[group[a].slot] && active[group[b].slot])
           group[a].keep = false;
         else

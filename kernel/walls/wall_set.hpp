@@ -44,7 +44,10 @@
 // point are merged (the one whose slot was active is kept, else the lowest
 // element). On boundary edges and vertices (and on meshes whose vertices are
 // not shared, where every edge is a boundary) an edge or vertex contact is also
-// dropped when the particle has a face contact with the same wall.
+// dropped when the particle has a face contact with the same wall. A held
+// contact (Declarations::hold_wall_contacts: a liquid bridge) is never dropped
+// by these rules, only by its gap passing the held range: a bridge to one
+// triangle survives the particle rolling across a concave edge onto another.
 //
 // Threads. OpenMP over particles, contiguous blocks, per-thread buffers
 // concatenated in thread order: contacts come out in particle order, the same

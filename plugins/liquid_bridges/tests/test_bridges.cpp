@@ -193,6 +193,54 @@ TEST(LiquidBridges, ClosedWetSceneConservesLiquid) {
               observable(*sim, "bridges_ruptured"));
 }
 
+TEST(LiquidBridges, AWallBridgeSurvivesACrossingOfAConcaveMeshEdge) {
+  // A wet pellet held by gravity in a shallow V trough of two triangles (a
+  // 4 degree valley, like two cells of the rotor granulator's polygonal
+  // chamber wall seen from inside) slides across the valley line. Its bridge
+  // to the first triangle must live on until it ruptures, whatever the mesh
+  // contact rules do with the second triangle's contact: no liquid may be
+  // lost (the kernel once dropped a held contact there, and its liquid).
+  const auto dir = granula::test::scratch_dir("valley");
+  const double slope = std::tan(2.0 * std::numbers::pi / 180.0);
+  {
+    std::ofstream stl(dir / "trough.stl");
+    auto vertex = [&](double x, double y) { stl << "vertex " << x << ' ' << y << ' ' << slope * std::fabs(x) << "\n"; };
+    stl << "solid trough\n";
+    for (const double side : {-1.0, 1.0}) {
+      stl << "facet normal 0 0 1\nouter loop\n";
+      vertex(0.0, -0.02);
+      vertex(side * 0.03, -0.02);
+      vertex(0.0, 0.02);
+      stl << "endloop\nendfacet\nfacet normal 0 0 1\nouter loop\n";
+      vertex(side * 0.03, -0.02);
+      vertex(side * 0.03, 0.02);
+      vertex(0.0, 0.02);
+      stl << "endloop\nendfacet\n";
+    }
+    stl << "endsolid trough\n";
+  }
+  // On the -x face, 5 mm from the valley, sliding towards +x at 0.2 m/s.
+  const double x0 = -0.005;
+  granula::test::write_particles_csv(dir / "p.csv", {{{x0, 0.0, slope * 0.005 + kRadius / std::cos(std::atan(slope))},
+                                                      {0.2, 0.0, 0.0}, {}, kRadius}});
+  json doc = granula::test::pellet_scene(2e-6, 40000);
+  doc["domain"] = {{"min", {-0.04, -0.03, -0.01}}, {"max", {0.04, 0.03, 0.05}}};
+  doc["walls"] = json::array({{{"name", "trough"}, {"type", "mesh"}, {"file", "trough.stl"}, {"material", "pellet"}}});
+  doc["particles"] = json::array({{{"type", "csv"}, {"file", "p.csv"}, {"species", "p"}}});
+  doc["pipeline"] = json::array({{{"plugin", "body.gravity"}, {"params", {{"g", {0, 0, -9.81}}}}},
+                                 {{"plugin", "contact.hertz_mindlin"}, {"params", {{"restitution", 0.73}, {"friction", 0.0}}}},
+                                 bridges(2e-10)});
+  auto sim = granula::test::build(doc, dir);
+  double max_x = x0;
+  for (int s = 0; s < 40000; ++s) {
+    sim->step();
+    max_x = std::max(max_x, sim->store().position[0].x);
+    ASSERT_EQ(observable(*sim, "liquid_lost"), 0.0) << "step " << s << ", x = " << sim->store().position[0].x;
+  }
+  EXPECT_GT(max_x, 0.002) << "the pellet never crossed the valley";
+  EXPECT_GT(observable(*sim, "bridges_formed"), 0.0);
+}
+
 TEST(LiquidBridges, DrySceneHasNoRangeAndNoBridges) {
   const auto dir = granula::test::scratch_dir("dry");
   json doc = closed_wet_box(dir, 0.0);
