@@ -38,6 +38,10 @@ add_compile_options(-fno-math-errno)
 add_subdirectory(sdk)
 add_subdirectory(kernel)
 add_subdirectory(plugins)
+# What a run needs and nothing else: the executable and every plugin
+# (scripts/run_default.sh builds this, not the test suite).
+get_property(granula_plugin_targets GLOBAL PROPERTY GRANULA_PLUGIN_TARGETS)
+add_custom_target(granula_runtime DEPENDS granula ${granula_plugin_targets})
 
 if(GRANULA_BUILD_TESTS)
   enable_testing()

@@ -20,13 +20,14 @@ add_custom_command(OUTPUT "${kernel_schema_cpp}"
           -DOUTPUT=${kernel_schema_cpp} -DSYMBOL=granula_kernel_schema_json
           -P "${CMAKE_CURRENT_SOURCE_DIR}/config/EmbedText.cmake"
   DEPENDS config/kernel_schema.json config/EmbedText.cmake VERBATIM)
-set(default_scene_cpp "${CMAKE_CURRENT_BINARY_DIR}/default_scene.cpp")
-add_custom_command(OUTPUT "${default_scene_cpp}"
-  COMMAND "${CMAKE_COMMAND}" -DINPUT=${CMAKE_SOURCE_DIR}/configs/default.json
-          -DOUTPUT=${default_scene_cpp} -DSYMBOL=granula_default_scene_json
-          -P "${CMAKE_CURRENT_SOURCE_DIR}/config/EmbedText.cmake"
-  DEPENDS ${CMAKE_SOURCE_DIR}/configs/default.json config/EmbedText.cmake VERBATIM)
-target_sources(granula_kernel PRIVATE "${kernel_schema_cpp}" "${default_scene_cpp}")
+target_sources(granula_kernel PRIVATE "${kernel_schema_cpp}")
+# The default scene (`granula run` without a config): the rotor granulator's
+# water quick case, read from the installed share folder, else from the
+# source tree it was built from.
+set_property(SOURCE config/config.cpp APPEND PROPERTY COMPILE_DEFINITIONS
+  GRANULA_DEFAULT_SCENE_SOURCE="${CMAKE_SOURCE_DIR}/configs/rotor_granulator/case_II_water_quick.json")
+install(DIRECTORY "${CMAKE_SOURCE_DIR}/configs/rotor_granulator" DESTINATION share/granula/configs
+        PATTERN "runs" EXCLUDE PATTERN "*.work" EXCLUDE PATTERN "*.log" EXCLUDE)
 
 add_executable(granula cli/main.cpp)
 target_link_libraries(granula PRIVATE granula_kernel)

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// `granula run [CONFIG]`: validate a config (or the built-in default scene) and run it.
+// `granula run [CONFIG]`: validate a config (or the default scene) and run it.
 #include "cli/command_run.hpp"
 
 #include "cli/cli_common.hpp"
@@ -34,6 +34,8 @@ int command_run(const std::vector<std::string>& args) {
   kernel::PluginRegistry registry = make_registry(p.vars);
   const auto config = p.positional.empty() ? kernel::load_default_config(overrides, registry)
                                            : kernel::load_config(p.positional[0], overrides, registry);
+  // The default scene writes where the user is, not into the source tree.
+  if (p.positional.empty() && run_options.out_dir.empty()) run_options.out_dir = "granula-out";
   return kernel::run_simulation(config, run_options, registry);
 }
 

@@ -18,7 +18,6 @@
 #include "plugin_host/plugin_registry.hpp"
 
 extern const char granula_kernel_schema_json[];
-extern const char granula_default_scene_json[];
 
 namespace granula::kernel {
 
@@ -148,10 +147,24 @@ LoadedConfig load_config(const std::filesystem::path& file, const std::vector<Co
   return load_config_json(std::move(doc), file.string(), dir, overrides, registry);
 }
 
+std::filesystem::path default_scene_file() {
+  // Installed: <prefix>/bin/granula and <prefix>/share/granula/configs/...
+  std::error_code ec;
+  const auto exe = std::filesystem::read_symlink("/proc/self/exe", ec);
+  if (!ec) {
+    const auto installed =
+        exe.parent_path().parent_path() / "share" / "granula" / "configs" / "rotor_granulator" / "case_II_water_quick.json";
+    if (std::filesystem::is_regular_file(installed)) return installed;
+  }
+  return GRANULA_DEFAULT_SCENE_SOURCE;
+}
+
 LoadedConfig load_default_config(const std::vector<ConfigOverride>& overrides, PluginRegistry& registry) {
-  const std::string source = "<built-in default scene>";
-  return load_config_json(parse_json_text(granula_default_scene_json, source), source,
-                          std::filesystem::current_path(), overrides, registry);
+  const std::filesystem::path file = default_scene_file();
+  if (!std::filesystem::is_regular_file(file))
+    throw ConfigError("<default scene>", {{"", "the default scene " + file.string() +
+                                                   " is missing: reinstall granula, or name a config"}});
+  return load_config(file, overrides, registry);
 }
 
 json read_json_file(const std::filesystem::path& file, const std::string& source_name) {

@@ -50,7 +50,10 @@ struct ConfigOverride {
 // fills defaults. Throws ConfigError listing every problem.
 LoadedConfig load_config(const std::filesystem::path& file, const std::vector<ConfigOverride>& overrides,
                          PluginRegistry& registry);
-// The same for the built-in default scene (configs/default.json, embedded).
+// The default scene: the rotor granulator's water quick case
+// (configs/rotor_granulator/case_II_water_quick.json), installed beside the
+// executable or, in a build tree, from the source tree.
+std::filesystem::path default_scene_file();
 LoadedConfig load_default_config(const std::vector<ConfigOverride>& overrides, PluginRegistry& registry);
 // The same for an in-memory document (tests, studies).
 LoadedConfig load_config_json(nlohmann::json doc, const std::string& source_name,

@@ -45,5 +45,7 @@ function(granula_add_plugin target)
     LIBRARY_OUTPUT_DIRECTORY "${GRANULA_PLUGIN_OUTPUT_DIR}")
   if(NOT ARG_NO_INSTALL)
     install(TARGETS ${target} LIBRARY DESTINATION lib/granula/plugins)
+    # The plugins a project ships, for a target that builds them without tests.
+    set_property(GLOBAL APPEND PROPERTY GRANULA_PLUGIN_TARGETS ${target})
   endif()
 endfunction()

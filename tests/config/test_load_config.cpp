@@ -82,10 +82,10 @@ TEST(LoadConfig, DocumentationExampleValidates) {
   EXPECT_TRUE(problems.empty()) << listing(problems);
 }
 
-// Every config in the repository (configs/, with the built-in default scene,
-// and bench/) passes the kernel schema, so the schema and the configs the
-// project ships cannot drift apart. Their plugins are others' work, so each
-// pipeline is replaced by test.contact.
+// Every config at the top of configs/ and bench/ passes the kernel schema, so
+// the schema and the configs the project ships cannot drift apart. Their
+// plugins are others' work, so each pipeline is replaced by test.contact
+// (tests/pipeline loads every config under configs/ with its real plugins).
 TEST(LoadConfig, RepositoryConfigsValidate) {
   int checked = 0;
   for (const char* folder : {"configs", "bench"}) {

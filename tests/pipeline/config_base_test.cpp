@@ -93,3 +93,30 @@ TEST(ConfigBase, ProblemsNameTheFileAndTheKey) {
   e = load_error(dir / "typo.json");
   EXPECT_NE(e.find("/pipeline/0/params/gg"), std::string::npos) << e;
 }
+
+TEST(RepositoryConfigs, EveryShippedConfigLoadsWithItsPlugins) {
+  // What `granula check` does, for every run config under configs/ (the
+  // rotor granulator's cases and their bases included): the chains resolve,
+  // every plugin exists and accepts its params, references and paths resolve.
+  int checked = 0;
+  const fs::path root = fs::path(GRANULA_SOURCE_DIR) / "configs";
+  for (const auto& entry : fs::recursive_directory_iterator(root)) {
+    if (entry.path().extension() != ".json" || entry.path().string().find("/runs/") != std::string::npos) continue;
+    const json doc = json::parse(std::ifstream(entry.path()));
+    if (!doc.is_object() || !(doc.contains("time") || doc.contains("base"))) continue;  // not a run config
+    try {
+      granula::kernel::load_config(entry.path(), {}, granula::test::registry());
+    } catch (const std::exception& e) {
+      ADD_FAILURE() << entry.path() << ": " << e.what();
+    }
+    ++checked;
+  }
+  EXPECT_GE(checked, 10);  // the small examples and the rotor granulator's base, 4 cases, 4 quick cases
+}
+
+TEST(RepositoryConfigs, TheDefaultSceneIsTheWaterQuickCase) {
+  EXPECT_EQ(granula::kernel::default_scene_file().filename(), "case_II_water_quick.json");
+  const auto c = granula::kernel::load_default_config({}, granula::test::registry());
+  EXPECT_EQ(c.doc["species"][0]["radius"], 2.1e-3);
+  EXPECT_EQ(c.doc["particles"][0]["count"], 8139);
+}
