@@ -313,6 +313,11 @@ TEST(BodyDrag, BadInputIsRefused) {
   refused({{"gas", "gas.uniform"}, {"correlation", "di_felice"}}, "/pipeline/1/params/correlation");
   refused({{"gas", "gas.uniform"}, {"pressure_gradient", 1}}, "/pipeline/1/params/pressure_gradient");
   refused({{"gas", "gas.uniform"}, {"species", json::array()}}, "/pipeline/1/params/species");
+  // The schema marks gas x-instance-role gas_field: the loader checks that it
+  // names a gas-field instance, with the pointer and the candidates.
+  refused({{"gas", "gas.rz"}}, "/pipeline/1/params/gas: no pipeline instance named \"gas.rz\"");
+  refused({{"gas", "body.gravity"}}, "/pipeline/1/params/gas: \"body.gravity\" is a body_force plugin, expected a gas_field plugin");
+  refused({{"gas", "body.drag"}}, "/pipeline/1/params/gas: \"body.drag\" is a body_force plugin");
   // Found only when the scene is set up: the kernel names the entry, the
   // plugin the parameter.
   auto refused_at_setup = [&](const json& params, const std::string& what) {
@@ -326,9 +331,6 @@ TEST(BodyDrag, BadInputIsRefused) {
       EXPECT_NE(message.find(what), std::string::npos) << message;
     }
   };
-  refused_at_setup({{"gas", "gas.rz"}}, "params/gas: no pipeline entry is named \"gas.rz\"");
-  refused_at_setup({{"gas", "body.gravity"}}, "params/gas: \"body.gravity\" answered no gas sample");
-  refused_at_setup({{"gas", "body.drag"}}, "params/gas: \"body.drag\" is this body.drag entry");
   refused_at_setup({{"gas", "gas.uniform"}, {"species", {"pellets"}}}, "params/species: no species \"pellets\"");
 }
 
