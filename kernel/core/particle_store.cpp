@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include "core/particle_store.hpp"
 
+#include <algorithm>
+
 #include "granula/parallel.hpp"
 
 namespace granula::kernel {
@@ -10,6 +12,12 @@ ParticleScalarId ParticleStore::add_scalar(const std::string& name, double initi
   if (existing.valid()) return existing;
   scalars_.push_back({name, unit, initial, std::vector<double>(size(), initial)});
   return ParticleScalarId{static_cast<std::int32_t>(scalars_.size() - 1)};
+}
+
+void ParticleStore::set_initial(ParticleScalarId f, double initial) {
+  ScalarField& field = scalars_[static_cast<std::size_t>(f.index)];
+  field.initial = initial;
+  std::fill(field.data.begin(), field.data.end(), initial);
 }
 
 ParticleVec3Id ParticleStore::add_vec3(const std::string& name, const std::string& unit) {

@@ -32,6 +32,9 @@ class ParticleStore {
 
   // Registers a field (or returns the existing one of that name).
   ParticleScalarId add_scalar(const std::string& name, double initial, const std::string& unit);
+  // Sets a field's initial value (for particles appended from now on) and
+  // every current value to it.
+  void set_initial(ParticleScalarId f, double initial);
   ParticleVec3Id add_vec3(const std::string& name, const std::string& unit);
   ParticleScalarId find_scalar(const std::string& name) const;
   ParticleVec3Id find_vec3(const std::string& name) const;

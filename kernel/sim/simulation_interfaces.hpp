@@ -3,6 +3,7 @@
 // The kernel's implementations of the SDK interfaces a plugin is handed
 // (Declarations, SetupContext, ParticleEditor, ObservableSink). Private to
 // kernel/sim: they reach into Simulation's members.
+#include <algorithm>
 #include <cstring>
 #include <stdexcept>
 
@@ -22,7 +23,18 @@ class Simulation::Declarer final : public Declarations {
       const ParticleScalarId existing = sim_.store_.find_scalar(name);
       if (existing.valid()) return existing;
     } else {
-      provided(std::string("particle:") + name);
+      // A plugin that requires the field may have created it first, with its
+      // own guess of the initial value: the provider's value is the one that
+      // counts (the first provider's, if several provide it).
+      const std::string key = std::string("particle:") + name;
+      const bool provided_before =
+          std::find(sim_.provided_fields_.begin(), sim_.provided_fields_.end(), key) != sim_.provided_fields_.end();
+      provided(key);
+      const ParticleScalarId existing = sim_.store_.find_scalar(name);
+      if (existing.valid() && !provided_before) {
+        sim_.store_.set_initial(existing, initial);
+        return existing;
+      }
     }
     return sim_.store_.add_scalar(name, initial, unit ? unit : "");
   }

@@ -68,3 +68,22 @@ TEST(ParamReferences, RelativeInputPathsResolveAgainstTheConfigFolder) {
   const auto c2 = granula::kernel::load_config_json(doc, "scene.json", "/elsewhere", {}, granula::test::registry());
   EXPECT_EQ(c2.doc["pipeline"][0]["params"]["file"], (dir / "fields" / "g.csv").string());
 }
+
+TEST(FieldDeclarations, TheProvidersInitialValueCountsWhateverThePipelineOrder) {
+  // The capillary law requires liquid_volume, liquid.bridges provides it with
+  // initial_liquid_volume. With the requirer first in the pipeline, the field
+  // used to keep the requirer's 0 and the config's liquid was silently lost.
+  json doc = granula::test::pellet_scene(1e-5, 1);
+  doc["particles"] = json::array({{{"type", "fill"}, {"species", "p"}, {"count", 5}, {"arrangement", "lattice"},
+                                   {"region", {{"type", "box"}, {"min", {-0.05, -0.05, -0.05}}, {"max", {0.05, 0.05, 0.05}}}}}});
+  doc["pipeline"] = json::array(
+      {{{"plugin", "liquid.capillary_israelachvili"}, {"params", {{"surface_tension", 0.07575}, {"contact_angle", 28.65}}}},
+       {{"plugin", "liquid.bridges"}, {"params", {{"contact_angle", 28.65}, {"initial_liquid_volume", 3e-10}}}}});
+  const auto dir = granula::test::scratch_dir("order");
+  auto sim = granula::test::build(doc, dir);
+  auto& s = sim->store();
+  const auto field = s.find_scalar("liquid_volume");
+  ASSERT_TRUE(field.valid());
+  ASSERT_EQ(s.size(), 5u);
+  for (std::size_t i = 0; i < s.size(); ++i) EXPECT_EQ(s.scalar(field)[i], 3e-10) << i;
+}
