@@ -19,6 +19,7 @@
 #include "config/config.hpp"
 #include "contact_common/testing/fake_host.hpp"
 #include "contact_common/testing/schema_checks.hpp"
+#include "contact_common/testing/descriptor_checks.hpp"
 #include "support/scene.hpp"
 
 namespace {
@@ -336,21 +337,11 @@ TEST(BodyDrag, BadInputIsRefused) {
 
 TEST(BodyDrag, DescriptorSchemaAndReadme) {
   namespace gt = granula::contact::testing;
-  const std::string folder = std::string(GRANULA_SOURCE_DIR) + "/plugins/body_drag";
-  const gt::LoadedPlugin plugin = gt::load_plugin(std::string(GRANULA_TEST_PLUGIN_DIR) + "/body_drag.so");
-  const granula::Descriptor& d = *plugin.descriptor;
-  EXPECT_STREQ(d.id, "body.drag");
-  EXPECT_EQ(d.roles, static_cast<std::uint32_t>(granula::kRoleBodyForce));
-  const json schema = json::parse(d.schema_json);
-  std::ifstream file(folder + "/schema.json");
-  EXPECT_EQ(schema, json::parse(file));
-  for (const auto& p : gt::convention_problems(schema)) ADD_FAILURE() << p;
-  const json usage = gt::readme_usage(folder + "/README.md");
-  ASSERT_TRUE(usage.is_object());
-  EXPECT_EQ(usage.at("plugin"), "body.drag");
-  EXPECT_TRUE(gt::validate(schema, usage.at("params")).empty());
+  gt::expect_descriptor_schema_and_readme("body_drag", "body.drag", granula::kRoleBodyForce);
   // The defaults the README's parameter table states.
-  const json defaults = gt::with_defaults(schema, usage.at("params"));
+  const std::string folder = std::string(GRANULA_SOURCE_DIR) + "/plugins/body_drag";
+  const json schema = json::parse(std::ifstream(folder + "/schema.json"));
+  const json defaults = gt::with_defaults(schema, gt::readme_usage(folder + "/README.md").at("params"));
   EXPECT_EQ(defaults.at("correlation"), "schiller_naumann");
   EXPECT_EQ(defaults.at("pressure_gradient"), true);
 }

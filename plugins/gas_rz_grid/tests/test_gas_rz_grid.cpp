@@ -17,6 +17,7 @@
 #include "config/config.hpp"
 #include "contact_common/testing/fake_host.hpp"
 #include "contact_common/testing/schema_checks.hpp"
+#include "contact_common/testing/descriptor_checks.hpp"
 #include "gas_common/drag.hpp"
 #include "rz_test_files.hpp"
 #include "support/scene.hpp"
@@ -185,19 +186,10 @@ TEST(GasRzGrid, BadInputIsRefused) {
 }
 
 TEST(GasRzGrid, DescriptorSchemaAndReadme) {
-  const gt::LoadedPlugin plugin = load();
-  const granula::Descriptor& d = *plugin.descriptor;
-  EXPECT_STREQ(d.id, "gas.rz_grid");
-  EXPECT_EQ(d.roles, static_cast<std::uint32_t>(granula::kRoleGasField));
-  const json schema = json::parse(d.schema_json);
-  std::ifstream file(kFolder + "/schema.json");
-  EXPECT_EQ(schema, json::parse(file));
-  for (const auto& p : gt::convention_problems(schema)) ADD_FAILURE() << p;
-  const json usage = gt::readme_usage(kFolder + "/README.md");
-  ASSERT_TRUE(usage.is_object());
-  EXPECT_EQ(usage.at("plugin"), "gas.rz_grid");
-  EXPECT_TRUE(gt::validate(schema, usage.at("params")).empty());
-  const json defaults = gt::with_defaults(schema, usage.at("params"));
+  gt::expect_descriptor_schema_and_readme("gas_rz_grid", "gas.rz_grid", granula::kRoleGasField);
+  // The paper's air as the defaults (README, Parameters).
+  const json schema = json::parse(std::ifstream(kFolder + "/schema.json"));
+  const json defaults = gt::with_defaults(schema, gt::readme_usage(kFolder + "/README.md").at("params"));
   EXPECT_EQ(defaults.at("density"), 1.18);
   EXPECT_EQ(defaults.at("viscosity"), 1.7894e-5);
 }

@@ -14,6 +14,7 @@
 #include "config/config.hpp"
 #include "contact_common/testing/fake_host.hpp"
 #include "contact_common/testing/schema_checks.hpp"
+#include "contact_common/testing/descriptor_checks.hpp"
 #include "support/scene.hpp"
 
 namespace {
@@ -70,16 +71,5 @@ TEST(GasUniform, BadInputNamesTheJsonPath) {
 }
 
 TEST(GasUniform, DescriptorSchemaAndReadme) {
-  const gt::LoadedPlugin plugin = load();
-  const granula::Descriptor& d = *plugin.descriptor;
-  EXPECT_STREQ(d.id, "gas.uniform");
-  EXPECT_EQ(d.roles, static_cast<std::uint32_t>(granula::kRoleGasField));
-  const json schema = json::parse(d.schema_json);
-  std::ifstream file(kFolder + "/schema.json");
-  EXPECT_EQ(schema, json::parse(file));
-  for (const auto& p : gt::convention_problems(schema)) ADD_FAILURE() << p;
-  const json usage = gt::readme_usage(kFolder + "/README.md");
-  ASSERT_TRUE(usage.is_object());
-  EXPECT_EQ(usage.at("plugin"), "gas.uniform");
-  EXPECT_TRUE(gt::validate(schema, usage.at("params")).empty());
+  gt::expect_descriptor_schema_and_readme("gas_uniform", "gas.uniform", granula::kRoleGasField);
 }
