@@ -38,6 +38,8 @@ class HertzMindlinPlugin final : public Plugin {
   }
 
   void declare(Declarations& d) override {
+    // Elastic plus dissipative: no net work (the stability guard's energy check).
+    d.passive_forces();
     d.material_property("youngs_modulus", "Pa");
     d.material_property("poisson_ratio", "1");
     // The spring is i's displacement relative to j: it flips when i and j swap.

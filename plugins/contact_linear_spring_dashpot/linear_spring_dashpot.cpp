@@ -29,6 +29,8 @@ class LinearSpringDashpotPlugin final : public Plugin {
   }
 
   void declare(Declarations& d) override {
+    // Elastic plus dissipative: no net work (the stability guard's energy check).
+    d.passive_forces();
     // The spring is i's displacement relative to j: it flips when i and j swap.
     pair_history_.spring = d.pair_history("tangential_spring", 3, true);
     wall_history_.spring = d.wall_history("tangential_spring", 3);

@@ -70,6 +70,8 @@ class ViscousLubricationPlugin final : public Plugin {
   }
 
   void declare(Declarations& d) override {
+    // A damper: it only ever takes energy out (the stability guard's energy check).
+    d.passive_forces();
     // Required, not provided: without liquid.bridges in the pipeline the scene
     // is refused with a message naming the missing field.
     d.particle_scalar(liquid::kLiquidVolumeField, FieldUse::kRequire, 0.0, "m^3");

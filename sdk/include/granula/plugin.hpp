@@ -64,6 +64,14 @@ class GRANULA_VISIBLE Declarations {
   // these; the defaults serve test doubles.)
   virtual void hold_pairs(PairHistoryId /*field*/) {}
   virtual void hold_wall_contacts(PairHistoryId /*field*/) {}
+  // The plugin's pair and wall forces are passive: elastic (they store energy
+  // and give it back) plus dissipative, never net work on the particles (a
+  // contact law is; a capillary bridge, which pulls particles together from
+  // rest, is not). When every force plugin says so and nothing else puts
+  // energy in, the kernel's stability guard checks that kinetic energy does not
+  // grow (docs/stability.md). Appended at the end of the interface: plugins
+  // built before it existed never call it, and are taken as not passive.
+  virtual void passive_forces() {}
 
  protected:
   ~Declarations() = default;
