@@ -12,6 +12,7 @@
 
 #include "io/run_output.hpp"
 #include "plugin_host/plugin_registry.hpp"
+#include "sim/plugin_accounting.hpp"
 #include "sim/scene_builder.hpp"
 
 namespace granula::kernel {
@@ -26,8 +27,8 @@ std::string format_duration(double s) {
   return fmt::format("{:02d}:{:02d}:{:02d}", total / 3600, (total / 60) % 60, total % 60);
 }
 
-nlohmann::json make_summary(Simulation& sim, double wall, double timed_wall, std::uint64_t timed_particle_steps,
-                            std::uint64_t warmup, int threads, std::size_t n_initial) {
+nlohmann::json make_summary(Simulation& sim, const Accounting& accounting, double wall, double timed_wall,
+                            std::uint64_t timed_particle_steps, std::uint64_t warmup, int threads, std::size_t n_initial) {
   nlohmann::json s;
   s["status"] = "completed";
   s["steps"] = sim.step_index();
@@ -57,17 +58,8 @@ nlohmann::json make_summary(Simulation& sim, double wall, double timed_wall, std
   s["stages_s"] = {{"sources", st.sources},       {"integration", st.integration},     {"neighbor", st.neighbor},
                    {"pair_geometry", st.pair_geometry}, {"wall_contacts", st.wall_contacts}, {"scatter", st.scatter},
                    {"processes", st.processes},   {"output", st.output}};
-  double force_total = 0.0;
-  for (const auto& slot : sim.plugins()) force_total += slot.force_sum;
-  nlohmann::json plugins = nlohmann::json::object();
-  for (const auto& slot : sim.plugins()) {
-    plugins[slot.name()] = {{"id", slot.instance->library().id()},
-                            {"version", slot.instance->library().descriptor().version},
-                            {"wall_time_s", slot.seconds},
-                            {"wall_time_share", wall > 0 ? slot.seconds / wall : 0.0},
-                            {"force_share", force_total > 0 ? slot.force_sum / force_total : 0.0}};
-  }
-  s["plugins"] = plugins;
+  s["plugins"] = plugins_json(accounting);
+  s["accounting"] = accounting_json(accounting);
   nlohmann::json ts = nlohmann::json::array();
   for (const auto& f : sim.time_step_findings())
     ts.push_back({{"source", f.source}, {"what", f.what}, {f.is_limit ? "dt_limit_s" : "time_scale_s", f.dt_limit}});
@@ -109,6 +101,8 @@ int run_simulation(const LoadedConfig& config, const RunOptions& options, Plugin
   const ObservableTable& initial = sim->observe();
   out.write_timeseries_header(initial.names);
   out.write_timeseries_row(sim->step_index(), sim->time(), initial.values);
+  ObservableMeans means;  // the dimensionless numbers' time means, for the accounting
+  means.add(initial.values);
   std::int32_t frame = 0;
   sim->write_outputs(frame++, false);
 
@@ -127,7 +121,9 @@ int run_simulation(const LoadedConfig& config, const RunOptions& options, Plugin
       timed_ps_start = sim->particle_steps();
     }
     if (k % output_every == 0 || k == s.steps) {
-      out.write_timeseries_row(k, sim->time(), sim->observe().values);
+      const ObservableTable& row = sim->observe();
+      out.write_timeseries_row(k, sim->time(), row.values);
+      means.add(row.values);
       out.write_contacts(sim->take_ended_contacts());
       if (k % output_every == 0) sim->write_outputs(frame++, false);
       out.flush();
@@ -151,7 +147,10 @@ int run_simulation(const LoadedConfig& config, const RunOptions& options, Plugin
   sim->write_outputs(frame, true);
   out.write_contacts(sim->take_ended_contacts());
   out.write_particles_final(*sim);
-  out.write_summary(make_summary(*sim, wall, timed_wall, sim->particle_steps() - timed_ps_start, warmup, threads, n_initial));
+  const Accounting accounting = account(*sim, wall, sim->settings().min_force_share, means);
+  out.write_summary(
+      make_summary(*sim, accounting, wall, timed_wall, sim->particle_steps() - timed_ps_start, warmup, threads, n_initial));
+  log_accounting(accounting);
   spdlog::info("done: {} steps, {:.6g} s simulated in {:.2f} s wall; output in {}", sim->step_index(), sim->time(), wall,
                out_dir.string());
   return 0;

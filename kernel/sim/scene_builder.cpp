@@ -48,6 +48,9 @@ SimulationSettings read_settings(const LoadedConfig& config, const SceneOptions&
   s.contact_log = out.at("contacts").get<bool>();
   s.progress = options.progress;
   s.threads = options.threads;
+  const json& accounting = d.at("run").at("accounting");
+  s.sample_every = accounting.at("sample_every").get<std::uint64_t>();
+  s.min_force_share = accounting.at("min_force_share").get<double>();
   return s;
 }
 

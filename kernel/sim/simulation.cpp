@@ -10,6 +10,7 @@
 #include <fmt/format.h>
 
 #include "sim/integrator.hpp"
+#include "sim/plugin_accounting.hpp"
 #include "sim/run.hpp"
 #include "sim/simulation_interfaces.hpp"
 #include "sim/wall_forces.hpp"
@@ -222,7 +223,8 @@ void Simulation::compute_forces(const Ranges& ranges) {
   Vec3* f = store_.force.data();
   Vec3* t = store_.torque.data();
   zero_forces(store_, settings_.threads);
-  const bool sample = settings_.sample_every > 0 && step_ % settings_.sample_every == 0;
+  const bool sample = is_accounting_sample(step_, settings_.sample_every);
+  force_samples_ += sample ? 1 : 0;
   StepContext ctx = step_context(sample);
 
   auto t0 = Clock::now();

@@ -41,6 +41,7 @@ struct SimulationSettings {
   double inner_skin_fraction = 0.1;  // the inner list's skin, a fraction of `skin`
   double expected_impact_speed = 5.0;
   std::uint64_t sample_every = 100;  // steps between per-plugin force-share samples
+  double min_force_share = 1e-3;     // below it a force model is reported as not needed
 };
 
 // Names and values of the time-series columns, fixed at setup.
@@ -57,6 +58,7 @@ class Simulation {
   ~Simulation();
 
   SimulationSettings& settings() { return settings_; }
+  const SimulationSettings& settings() const { return settings_; }
   ParticleStore& store() { return store_; }
   WallSet& walls() { return walls_; }
   MaterialTable& materials() { return materials_; }
@@ -81,6 +83,8 @@ class Simulation {
 
   // Observables at the current state (core columns, then plugins').
   const ObservableTable& observe();
+  // Names, units and the values of the last observe().
+  const ObservableTable& observable_table() const { return observables_; }
   // Writer plugins at an output time.
   void write_outputs(std::int32_t frame, bool final);
   // Calls f with an OutputContext of the current state (e.g. particles_final.csv).
@@ -116,6 +120,8 @@ class Simulation {
   // Batch sizes of the last step (pairs, wall contacts), summed over the run.
   std::uint64_t pair_batch_total() const { return pair_batch_total_; }
   std::uint64_t wall_batch_total() const { return wall_batch_total_; }
+  // Force evaluations whose per-plugin shares were measured (plugin_accounting.hpp).
+  std::uint64_t force_samples() const { return force_samples_; }
 
  private:
   class Declarer;
@@ -176,6 +182,7 @@ class Simulation {
   // inverse masses are refreshed after those stages only.
   std::uint32_t mass_change_roles_ = 0;
   std::uint64_t pair_batch_total_ = 0, wall_batch_total_ = 0;
+  std::uint64_t force_samples_ = 0;  // steps whose force shares were measured
   // History fields that hold their pairs (wall contacts) in the batch.
   std::vector<PairHistoryId> pair_holds_, wall_holds_;
   std::vector<Vec3> snapshot_;

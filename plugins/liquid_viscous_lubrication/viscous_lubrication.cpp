@@ -78,10 +78,19 @@ class ViscousLubricationPlugin final : public Plugin {
     pair_bridge_ = d.pair_history(liquid::kBridgeHistory, liquid::BridgeLayout::kWidth, false);
     wall_bridge_ = d.wall_history(liquid::kBridgeHistory, liquid::BridgeLayout::kWidth);
     mean_force_ = d.observable("mean_viscous_force", "N");
+    // The bridges' dimensionless numbers (issue 10's accounting lists them):
+    // the viscous Stokes number m* |u_n| / (6 pi eta R^2) and, when the liquid
+    // is named (its surface tension known), the capillary number of Eq. 16.
+    relative_speed_ = d.observable("bridge_relative_speed", "m/s");
+    stokes_ = d.observable("bridge_stokes_number", "1");
+    if (liquid_name_) capillary_ = d.observable("capillary_number", "1");
   }
 
   void setup(const SetupContext& ctx) override {
-    if (liquid_name_) params_.viscosity = liquid::named_liquid(ctx, *liquid_name_).viscosity;
+    if (!liquid_name_) return;
+    const LiquidProperties liquid = liquid::named_liquid(ctx, *liquid_name_);
+    params_.viscosity = liquid.viscosity;
+    surface_tension_ = liquid.surface_tension;
   }
 
   // The explicit limit 2 m*/c_n at h_min for the lightest, most damped case
@@ -117,8 +126,12 @@ class ViscousLubricationPlugin final : public Plugin {
     const ViscousParams params = params_;
     const PairHistoryId bridge = pair_bridge_;
     pair_magnitude_.resize(b.size);
+    pair_speed2_.resize(b.size);
+    pair_stokes_.resize(b.size);
     bridged_.resize(b.size);
     double* magnitude = pair_magnitude_.data();
+    double* speed2 = pair_speed2_.data();
+    double* stokes = pair_stokes_.data();
     std::int32_t* bridged = bridged_.data();
     const int team = team_size(ctx.threads, b.size);
 #pragma omp parallel for schedule(static) num_threads(team) if (team > 1)
@@ -146,6 +159,8 @@ class ViscousLubricationPlugin final : public Plugin {
         b.torque_i[k] += f.torque_i;
         b.torque_j[k] += f.torque_j;
         magnitude[k] = norm2(f.force);  // its square root only when observed
+        speed2[k] = norm2(s.v_rel);
+        stokes[k] = std::abs(dot(s.v_rel, s.n)) / (s.normal_mobility * 6.0 * M_PI * params.viscosity * s.r_eff * s.r_eff);
       }
     }
     pair_step_ = ctx.step;
@@ -197,6 +212,21 @@ class ViscousLubricationPlugin final : public Plugin {
     if (pair_step_ == ctx.step) add_magnitudes(pair_magnitude_, sum, count);
     if (wall_step_ == ctx.step) add_magnitudes(wall_magnitude_, sum, count);
     sink.set(mean_force_, count ? sum / static_cast<double>(count) : 0.0);
+    // Means over the bridged particle pairs of the last force evaluation; the
+    // capillary number uses their mean relative speed (PHYSICS.md on Eq. 16).
+    double speed = 0.0, stokes = 0.0;
+    std::size_t bridged = 0;
+    if (pair_step_ == ctx.step)
+      for (std::size_t k = 0; k < pair_magnitude_.size(); ++k) {
+        if (pair_magnitude_[k] < 0.0) continue;
+        speed += std::sqrt(pair_speed2_[k]);
+        stokes += pair_stokes_[k];
+        ++bridged;
+      }
+    const double n = bridged ? static_cast<double>(bridged) : 1.0;
+    sink.set(relative_speed_, speed / n);
+    sink.set(stokes_, stokes / n);
+    if (liquid_name_) sink.set(capillary_, params_.viscosity * (speed / n) / surface_tension_);
   }
 
  private:
@@ -205,10 +235,13 @@ class ViscousLubricationPlugin final : public Plugin {
   PairHistoryId pair_bridge_;
   PairHistoryId wall_bridge_;
   ObservableId mean_force_;
+  ObservableId relative_speed_, stokes_, capillary_;
+  double surface_tension_ = 0.0;  // known when the liquid is named
   // |F|^2 per batch entry of the last call, -1 without a bridge; the step of that
   // call (the kernel skips a plugin whose batch is empty, leaving these stale).
   std::vector<double> pair_magnitude_;
   std::vector<double> wall_magnitude_;
+  std::vector<double> pair_speed2_, pair_stokes_;  // |v_rel|^2 and Stokes number per bridged pair entry
   std::vector<std::int32_t> bridged_;  // scratch: the bridged entries of a batch
   std::uint64_t pair_step_ = kNever;
   std::uint64_t wall_step_ = kNever;

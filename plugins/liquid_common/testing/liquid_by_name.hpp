@@ -6,6 +6,7 @@
 // with the explicit params can be compared bit for bit, and the message with
 // which the loader refuses a scene.
 // Needs tests/support/scene.hpp (include dir tests/).
+#include <algorithm>
 #include <cstdint>
 #include <cstring>
 #include <exception>
@@ -37,7 +38,8 @@ inline nlohmann::json liquids_with_water() {
 
 // The state now, in store order: every particle's core fields and plugin
 // fields, every wall cell's fields, and every time-series column.
-inline std::vector<double> snapshot(kernel::Simulation& sim) {
+// `skip`: observables left out (one that only one of two compared runs reports).
+inline std::vector<double> snapshot(kernel::Simulation& sim, const std::vector<std::string>& skip = {}) {
   std::vector<double> s;
   auto& p = sim.store();
   s.push_back(static_cast<double>(p.size()));
@@ -55,16 +57,18 @@ inline std::vector<double> snapshot(kernel::Simulation& sim) {
     s.insert(s.end(), v, v + cells);
   }
   const auto& table = sim.observe();
-  s.insert(s.end(), table.values.begin(), table.values.end());
+  for (std::size_t k = 0; k < table.values.size(); ++k)
+    if (std::find(skip.begin(), skip.end(), table.names[k]) == skip.end()) s.push_back(table.values[k]);
   return s;
 }
 
 // The snapshots after each of `steps` steps, one after the other.
-inline std::vector<double> run_trace(kernel::Simulation& sim, std::uint64_t steps) {
-  std::vector<double> trace = snapshot(sim);
+inline std::vector<double> run_trace(kernel::Simulation& sim, std::uint64_t steps,
+                                     const std::vector<std::string>& skip = {}) {
+  std::vector<double> trace = snapshot(sim, skip);
   for (std::uint64_t k = 0; k < steps; ++k) {
     sim.step();
-    const std::vector<double> s = snapshot(sim);
+    const std::vector<double> s = snapshot(sim, skip);
     trace.insert(trace.end(), s.begin(), s.end());
   }
   return trace;

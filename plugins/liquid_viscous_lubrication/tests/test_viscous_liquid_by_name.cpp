@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "contact_common/testing/schema_checks.hpp"
+#include "liquid_bridges/bridge_state.hpp"
 #include "liquid_common/testing/liquid_by_name.hpp"
 #include "support/scene.hpp"
 #include "viscous_fake_host.hpp"
@@ -58,7 +59,9 @@ json falling_pellet(const std::filesystem::path& dir, const json& params) {
 std::vector<double> falling_pellet_trace(const std::string& name, const json& params) {
   const auto dir = granula::test::scratch_dir(name);
   auto sim = granula::test::build(falling_pellet(dir, params), dir);
-  std::vector<double> trace = lt::run_trace(*sim, kSteps);
+  // The capillary number needs the named liquid's surface tension: only the
+  // run that names it reports one, so the comparison leaves it out.
+  std::vector<double> trace = lt::run_trace(*sim, kSteps, {"capillary_number"});
   EXPECT_GT(sim->store().velocity[0].z, -0.05) << name << ": the film slowed the pellet";
   return trace;
 }
@@ -99,6 +102,55 @@ TEST(ViscousLiquidByName, TheReportedStepLimitIsTheExplicitViscositys) {
     limits.push_back(report.limits[0].first);
   }
   EXPECT_EQ(std::memcmp(&limits[0], &limits[1], sizeof(double)), 0) << limits[0] << " vs " << limits[1];
+}
+
+TEST(ViscousLiquidByName, CapillaryNumberOfANamedLiquid) {
+  // With the liquid named, its surface tension is known and the plugin reports
+  // Ca = eta |u| / gamma (Eq. 16) over its bridged pairs' mean relative speed.
+  const gt::LoadedPlugin plugin = gt::load_plugin(granula::viscous::testing::library_path());
+  gt::FakeSetup setup;
+  setup.liquids["water"] = granula::LiquidProperties{lt::kWaterDensity, lt::kWaterSurfaceTension, lt::kWaterViscosity,
+                                                     lt::kWaterContactAngle};
+  auto p = create(plugin, {{"liquid", "water"}});
+  gt::FakeDeclarations d;
+  p->declare(d);
+  ASSERT_EQ(d.observables.size(), 4u);
+  EXPECT_EQ(d.observables[3], "capillary_number");
+  p->setup(setup);
+  // One bridged pair of two pellets, approaching at 0.3 m/s and sliding at 0.4 m/s.
+  std::vector<double> radius{kRadius, kRadius}, mass(2, 1e-4), inertia(2, 1e-10);
+  std::vector<std::int32_t> material{0, 0}, is{0}, js{1}, slots{0};
+  std::vector<granula::Vec3> normal{{1, 0, 0}}, v_rel{{0.3, 0.4, 0}}, force(1), torque_i(1), torque_j(1);
+  std::vector<double> gap{1e-5};
+  gt::FakeHistory histories(d, 1);
+  histories.field(0)[granula::liquid::BridgeLayout::kVolume] = 1e-9;
+  granula::PairBatch b;
+  b.size = 1;
+  b.i = is.data();
+  b.j = js.data();
+  b.slot = slots.data();
+  b.normal = normal.data();
+  b.gap = gap.data();
+  b.v_rel = v_rel.data();
+  b.force = force.data();
+  b.torque_i = torque_i.data();
+  b.torque_j = torque_j.data();
+  b.history = histories.arrays();
+  granula::StepContext ctx;
+  ctx.step = 3;
+  ctx.dt = 1e-6;
+  ctx.particles.size = 2;
+  ctx.particles.radius = radius.data();
+  ctx.particles.mass = mass.data();
+  ctx.particles.inertia = inertia.data();
+  ctx.particles.material = material.data();
+  p->pair_forces(ctx, b);
+  gt::FakeSink sink;
+  p->observe(ctx, sink);
+  // |u| = 0.5 m/s exactly; Ca to round-off.
+  EXPECT_NEAR(sink.values.at(1), 0.5, 1e-15);
+  const double ca = lt::kWaterViscosity * 0.5 / lt::kWaterSurfaceTension;
+  EXPECT_NEAR(sink.values.at(3), ca, 1e-12 * ca);
 }
 
 TEST(ViscousLiquidByName, BothSourcesOrNeitherAreRefused) {

@@ -117,10 +117,11 @@ TEST_F(ViscousPlugin, DeclaresTheLiquidContract) {
   }
   EXPECT_FALSE(d.histories[0].wall);
   EXPECT_TRUE(d.histories[1].wall);
-  // ...needs no material property, reports one observable, and no range.
+  // ...needs no material property, reports the mean force and the bridges'
+  // relative speed and Stokes number (the capillary number needs the named
+  // liquid's surface tension: see CapillaryNumberOfANamedLiquid), and no range.
   EXPECT_TRUE(d.material_properties.empty());
-  ASSERT_EQ(d.observables.size(), 1u);
-  EXPECT_EQ(d.observables[0], "mean_viscous_force");
+  EXPECT_EQ(d.observables, (std::vector<std::string>{"mean_viscous_force", "bridge_relative_speed", "bridge_stokes_number"}));
   EXPECT_EQ(p->interaction_range(), 0.0);
 }
 
@@ -164,7 +165,7 @@ TEST_F(ViscousPlugin, PairAndWallBatchesActOnlyWhileABridgeExists) {
   params.viscosity = eta;
   params.min_gap_fraction = 0.02;
   params.scheme = gl::DamperScheme::kExponential;
-  double magnitude_sum = 0.0;
+  double magnitude_sum = 0.0, speed_sum = 0.0, stokes_sum = 0.0;
   for (const std::size_t k : {0u, 2u}) {
     const int i = is[k], j = js[k];
     gv::ViscousContact s;
@@ -182,6 +183,11 @@ TEST_F(ViscousPlugin, PairAndWallBatchesActOnlyWhileABridgeExists) {
     EXPECT_LT(rel(torque_i[k] - preset, f.torque_i), 1e-12) << k;
     EXPECT_LT(rel(torque_j[k] - preset, f.torque_j), 1e-12) << k;
     magnitude_sum += granula::norm(f.force);
+    // The viscous Stokes number of the pair, m* |u_n| / (6 pi eta R^2)
+    // (Barnocky and Davis 1988, with the reduced mass and radius of Eq. 12).
+    const double m_eff = parts.mass[i] * parts.mass[j] / (parts.mass[i] + parts.mass[j]);
+    speed_sum += granula::norm(v_rel[k]);
+    stokes_sum += m_eff * std::abs(dot(v_rel[k], normals[k])) / (6.0 * kPi * eta * s.r_eff * s.r_eff);
   }
   EXPECT_LT(dot(force[0] - preset, normals[0]), 0.0);  // approach: pushed apart
   EXPECT_GT(dot(force[2] - preset, normals[2]), 0.0);  // separation: held together
@@ -228,10 +234,18 @@ TEST_F(ViscousPlugin, PairAndWallBatchesActOnlyWhileABridgeExists) {
   gt::FakeSink sink;
   p->observe(ctx, sink);
   EXPECT_NEAR(sink.values.at(0), magnitude_sum / 3.0, 1e-12 * magnitude_sum);
+  // The bridges' relative speed and Stokes number: means over the two bridged
+  // particle pairs (wall contacts are not particle collisions, PHYSICS.md on
+  // Eq. 16); the same formula evaluated in another order, so round-off only.
+  EXPECT_NEAR(sink.values.at(1), speed_sum / 2.0, 1e-12 * speed_sum);
+  EXPECT_NEAR(sink.values.at(2), stokes_sum / 2.0, 1e-12 * stokes_sum);
+  EXPECT_EQ(sink.values.count(3), 0u);  // no capillary number without the liquid's surface tension
   // At a later step with no batch evaluated, nothing stale is reported.
   ctx.step = 8;
   p->observe(ctx, sink);
   EXPECT_EQ(sink.values.at(0), 0.0);
+  EXPECT_EQ(sink.values.at(1), 0.0);
+  EXPECT_EQ(sink.values.at(2), 0.0);
 }
 
 TEST_F(ViscousPlugin, ReportsTheExplicitLimitOfTheLightestCase) {
