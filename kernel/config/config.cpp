@@ -141,10 +141,9 @@ LoadedConfig load_config_json(json doc, const std::string& source_name, const st
 
 LoadedConfig load_config(const std::filesystem::path& file, const std::vector<ConfigOverride>& overrides,
                          PluginRegistry& registry) {
-  json doc = resolve_config_base(read_json_file(file, file.string()), file);
-  std::error_code ec;
-  auto dir = std::filesystem::absolute(file, ec).parent_path();
-  return load_config_json(std::move(doc), file.string(), dir, overrides, registry);
+  json raw = read_json_file(file, file.string());
+  json doc = resolve_config_base(raw, file);
+  return load_config_json(std::move(doc), file.string(), config_paths_dir(raw, file), overrides, registry);
 }
 
 std::filesystem::path default_scene_file() {

@@ -19,8 +19,12 @@ json resolve(json doc, const std::filesystem::path& file, std::vector<std::files
   if (!doc.is_object() || !doc.contains("base")) {
     if (doc.is_object() && doc.contains("patch"))
       throw ConfigError(file.string(), {{"/patch", "a patch needs a \"base\" config to apply to"}});
+    if (doc.is_object() && doc.contains("relative_paths"))
+      throw ConfigError(file.string(), {{"/relative_paths", "needs a \"base\" config whose folder to take"}});
     return doc;
   }
+  if (doc.contains("relative_paths") && doc["relative_paths"] != "base")
+    throw ConfigError(file.string(), {{"/relative_paths", "expected \"base\", got " + short_json(doc["relative_paths"])}});
   const json& base_value = doc["base"];
   if (!base_value.is_string())
     throw ConfigError(file.string(), {{"/base", "expected the path of a config file, got " + short_json(base_value)}});
@@ -42,6 +46,7 @@ json resolve(json doc, const std::filesystem::path& file, std::vector<std::files
   json patch = doc.contains("patch") ? doc["patch"] : json::array();
   doc.erase("base");
   doc.erase("patch");
+  doc.erase("relative_paths");
   base.merge_patch(doc);
   if (!patch.is_array())
     throw ConfigError(file.string(), {{"/patch", "expected an array of JSON Patch operations, got " + short_json(patch)}});
@@ -59,6 +64,22 @@ json resolve(json doc, const std::filesystem::path& file, std::vector<std::files
 }
 
 }  // namespace
+
+std::filesystem::path config_paths_dir(const json& doc, const std::filesystem::path& file) {
+  std::error_code ec;
+  std::filesystem::path at = std::filesystem::absolute(file, ec);
+  const json* d = &doc;
+  json base;
+  // Bounded like the chain itself; resolve_config_base has refused cycles and bad values.
+  for (int depth = 0; depth < kMaxDepth && d->is_object() && d->value("relative_paths", json()) == "base" &&
+                      d->contains("base") && (*d)["base"].is_string();
+       ++depth) {
+    at = std::filesystem::weakly_canonical(at.parent_path() / (*d)["base"].get<std::string>(), ec);
+    base = read_json_file(at, at.string());
+    d = &base;
+  }
+  return at.parent_path();
+}
 
 json resolve_config_base(json doc, const std::filesystem::path& file) {
   std::error_code ec;

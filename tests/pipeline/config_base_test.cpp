@@ -94,6 +94,37 @@ TEST(ConfigBase, ProblemsNameTheFileAndTheKey) {
   EXPECT_NE(e.find("/pipeline/0/params/gg"), std::string::npos) << e;
 }
 
+TEST(ConfigBase, RelativePathsMayResolveAgainstTheBasesFolder) {
+  // A generated case (a study's variant) lives apart from its base: with
+  // "relative_paths": "base" the base's relative paths (meshes, particle
+  // files, gas grids) resolve against the base's folder, through its own
+  // "relative_paths" too.
+  const auto dir = granula::test::scratch_dir("relative_paths");
+  fs::create_directories(dir / "scene");
+  fs::create_directories(dir / "study" / "runs" / "v");
+  write(dir / "scene" / "base.json", gravity_scene());
+  write(dir / "scene" / "mid.json", json{{"base", "base.json"}});
+  const fs::path mid = dir / "scene" / "mid.json";
+  write(dir / "study" / "runs" / "v" / "config.json",
+        json{{"base", mid.string()}, {"relative_paths", "base"},
+             {"patch", json::array({{{"op", "replace"}, {"path", "/time/dt"}, {"value", 2e-4}}})}});
+  auto c = granula::kernel::load_config(dir / "study" / "runs" / "v" / "config.json", {}, granula::test::registry());
+  EXPECT_EQ(c.base_dir, fs::weakly_canonical(dir / "scene"));
+  EXPECT_EQ(c.doc["time"]["dt"], 2e-4);
+  EXPECT_FALSE(c.doc.contains("relative_paths"));
+  // Without it, the file's own folder, as before.
+  write(dir / "study" / "runs" / "v" / "plain.json", json{{"base", mid.string()}});
+  c = granula::kernel::load_config(dir / "study" / "runs" / "v" / "plain.json", {}, granula::test::registry());
+  EXPECT_EQ(fs::weakly_canonical(c.base_dir), fs::weakly_canonical(dir / "study" / "runs" / "v"));
+
+  write(dir / "scene" / "bad.json", json{{"base", "base.json"}, {"relative_paths", "mine"}});
+  std::string e = load_error(dir / "scene" / "bad.json");
+  EXPECT_NE(e.find("/relative_paths: expected \"base\", got \"mine\""), std::string::npos) << e;
+  write(dir / "scene" / "lonely.json", json{{"relative_paths", "base"}});
+  e = load_error(dir / "scene" / "lonely.json");
+  EXPECT_NE(e.find("/relative_paths: needs a \"base\""), std::string::npos) << e;
+}
+
 TEST(RepositoryConfigs, EveryShippedConfigLoadsWithItsPlugins) {
   // What `granula check` does, for every run config under configs/ (the
   // rotor granulator's cases and their bases included): the chains resolve,
@@ -104,6 +135,7 @@ TEST(RepositoryConfigs, EveryShippedConfigLoadsWithItsPlugins) {
     if (entry.path().extension() != ".json" || entry.path().string().find("/runs/") != std::string::npos) continue;
     const json doc = json::parse(std::ifstream(entry.path()));
     if (!doc.is_object() || !(doc.contains("time") || doc.contains("base"))) continue;  // not a run config
+    if (doc.contains("variants")) continue;  // a study file (granula study, docs/study.md)
     try {
       granula::kernel::load_config(entry.path(), {}, granula::test::registry());
     } catch (const std::exception& e) {
