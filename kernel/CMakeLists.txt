@@ -50,3 +50,32 @@ add_dependencies(granula granula_plot_script)
 set_property(SOURCE cli/command_plot.cpp APPEND PROPERTY COMPILE_DEFINITIONS
   GRANULA_PLOT_SOURCE_SCRIPT="${plot_script}")
 install(FILES ${plot_files} DESTINATION share/granula)
+
+# `granula study` validates study files against config/study_schema.json
+# (embedded like the kernel's schema) and runs tools/granula_study.py with its
+# package tools/granula_study/, looked up like the plot script.
+set(study_schema_cpp "${CMAKE_CURRENT_BINARY_DIR}/study_schema.cpp")
+add_custom_command(OUTPUT "${study_schema_cpp}"
+  COMMAND "${CMAKE_COMMAND}" -DINPUT=${CMAKE_CURRENT_SOURCE_DIR}/config/study_schema.json
+          -DOUTPUT=${study_schema_cpp} -DSYMBOL=granula_study_schema_json
+          -P "${CMAKE_CURRENT_SOURCE_DIR}/config/EmbedText.cmake"
+  DEPENDS config/study_schema.json config/EmbedText.cmake VERBATIM)
+target_sources(granula_kernel PRIVATE "${study_schema_cpp}")
+set(study_script "${CMAKE_SOURCE_DIR}/tools/granula_study.py")
+file(GLOB study_package CONFIGURE_DEPENDS "${CMAKE_SOURCE_DIR}/tools/granula_study/*.py")
+set(study_copies "${CMAKE_BINARY_DIR}/share/granula/granula_study.py")
+add_custom_command(OUTPUT "${CMAKE_BINARY_DIR}/share/granula/granula_study.py"
+  COMMAND "${CMAKE_COMMAND}" -E copy "${study_script}" "${CMAKE_BINARY_DIR}/share/granula/granula_study.py"
+  DEPENDS "${study_script}" VERBATIM)
+foreach(file IN LISTS study_package)
+  get_filename_component(name "${file}" NAME)
+  set(copy "${CMAKE_BINARY_DIR}/share/granula/granula_study/${name}")
+  add_custom_command(OUTPUT "${copy}" COMMAND "${CMAKE_COMMAND}" -E copy "${file}" "${copy}" DEPENDS "${file}" VERBATIM)
+  list(APPEND study_copies "${copy}")
+endforeach()
+add_custom_target(granula_study_script DEPENDS ${study_copies})
+add_dependencies(granula granula_study_script)
+set_property(SOURCE cli/command_study.cpp APPEND PROPERTY COMPILE_DEFINITIONS
+  GRANULA_STUDY_SOURCE_SCRIPT="${study_script}")
+install(FILES "${study_script}" DESTINATION share/granula)
+install(FILES ${study_package} DESTINATION share/granula/granula_study)

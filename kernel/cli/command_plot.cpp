@@ -27,8 +27,8 @@ constexpr const char* kDebianHint =
     "    sudo apt-get install python3-matplotlib\n"
     "  or name a Python that has matplotlib with --python PATH";
 
-// Runs argv[0] (searched on PATH when it has no '/') and waits. Returns the exit
-// status, 127 if it could not be started, 128 + N if killed by signal N.
+}  // namespace
+
 int spawn_and_wait(const std::vector<std::string>& argv, bool quiet) {
   std::vector<char*> c_argv;
   for (const auto& a : argv) c_argv.push_back(const_cast<char*>(a.c_str()));
@@ -52,8 +52,6 @@ int spawn_and_wait(const std::vector<std::string>& argv, bool quiet) {
   if (WIFEXITED(status)) return WEXITSTATUS(status);
   return WIFSIGNALED(status) ? 128 + WTERMSIG(status) : 127;
 }
-
-}  // namespace
 
 std::vector<std::string> python_candidates(const std::string& requested) {
   if (!requested.empty()) return {requested};

@@ -14,6 +14,11 @@ struct PlotRequest {
   std::string python;                           // empty: /usr/bin/python3, then python3 on PATH
 };
 
+// Runs argv[0] (searched on PATH when it has no '/') and waits; `quiet` sends
+// its output to /dev/null. Returns the exit status, 127 if it could not be
+// started, 128 + N if killed by signal N. (Also `granula study`'s.)
+int spawn_and_wait(const std::vector<std::string>& argv, bool quiet);
+
 // The interpreters tried, in order: `requested` alone if given, else
 // /usr/bin/python3 (Debian's, which sees python3-matplotlib) and python3 on PATH.
 std::vector<std::string> python_candidates(const std::string& requested);

@@ -11,6 +11,7 @@
 #include "cli/command_plot.hpp"
 #include "cli/command_plugins.hpp"
 #include "cli/command_run.hpp"
+#include "cli/command_study.hpp"
 #include "config/config.hpp"
 #include "plugin_host/plugin_registry.hpp"
 #include "sim/run.hpp"
@@ -25,6 +26,7 @@ constexpr const char* kUsage =
     "       granula plugins [--json] [--plugin-path DIR ...]\n"
     "       granula plugins show ID [--plugin-path DIR ...]\n"
     "       granula plot OUT_DIR [OUT_DIR ...] [--out DIR] [--python PATH]\n"
+    "       granula study STUDY.json [--out DIR] [--jobs N] [--threads T] [--rerun] [--python PATH] [--dry-run]\n"
     "       granula --help | --version\n";
 
 constexpr const char* kHelp =
@@ -34,7 +36,8 @@ constexpr const char* kHelp =
     "  check CONFIG         validate a config and its plugins' params, run nothing\n"
     "  plugins              list the plugins on the plugin path\n"
     "  plugins show ID      one plugin: summary, roles, parameters, schema\n"
-    "  plot OUT_DIR ...     PNG figures of runs' output folders (needs matplotlib)\n\n"
+    "  plot OUT_DIR ...     PNG figures of runs' output folders (needs matplotlib)\n"
+    "  study STUDY.json     run a study's variants, compare their metrics, chart them\n\n"
     "'granula COMMAND --help' lists a command's options. Plugins are searched in\n"
     "--plugin-path folders, then GRANULA_PLUGIN_PATH (':'-separated), then\n"
     "<granula's folder>/../lib/granula/plugins.\n"
@@ -56,6 +59,7 @@ int dispatch(int argc, char** argv) {
   if (command == "check") return granula::cli::command_check(args);
   if (command == "plugins") return granula::cli::command_plugins(args);
   if (command == "plot") return granula::cli::command_plot(args);
+  if (command == "study") return granula::cli::command_study(args);
   throw UsageError("unknown command \"" + command + "\"");
 }
 
