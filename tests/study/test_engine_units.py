@@ -132,7 +132,8 @@ class StudyTest(unittest.TestCase):
             {"name": "E:10"}]}))
         self.assertEqual([v.dir for v in s.variants], ["E_10", "E_10-2"])
         self.assertEqual(s.variants[0].operations, [
-            {"op": "add", "path": "/materials/0/youngs_modulus", "value": 5e8}, {"op": "remove", "path": "/pipeline/3"}])
+            {"op": "add", "path": "/materials/0/youngs_modulus", "value": 5e8},
+            {"op": "remove", "path": "/pipeline/3"}])
         self.assertEqual([c["type"] for c in s.charts], ["bars"])
 
     def test_problems_at_their_pointers(self):
@@ -143,7 +144,8 @@ class StudyTest(unittest.TestCase):
                              "w": {"timeseries": "kinetic_energy", "window": [0.2, 0.1]},
                              "s": {"summary": "/steps", "reduce": "mean"},
                              "a": {"expr": "b"}, "b": {"expr": "a + 1"}},
-                    charts=[{"type": "sweep", "x": "dtt", "metrics": ["rr"]}, {"type": "pareto", "metrics": ["ke_end"]}])
+                    charts=[{"type": "sweep", "x": "dtt", "metrics": ["rr"]},
+                            {"type": "pareto", "metrics": ["ke_end"]}])
         with self.assertRaises(StudyError) as c:
             Study(doc, "s.json")
         text = str(c.exception)

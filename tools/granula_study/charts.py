@@ -38,6 +38,7 @@ MAP_COLORS = {"completed": "#4daf4a", "unstable": "#e41a1c", "failed": "#999999"
 KNOWN_UNITS = {"dt": "s", "duration": "s", "youngs_modulus": "Pa", "viscosity": "Pa s", "density": "kg/m3",
                "radius": "m", "surface_tension": "N/m", "rpm": "1/min"}
 LABEL_LIMIT = 25  # above this many points, only the Pareto front is labelled
+STRIP_LABEL_LIMIT = 3  # above this many unstable and failed variants, they are counted, not labelled
 
 
 def draw(chart, study, rows, path):
@@ -109,16 +110,34 @@ def _grid(n, width=4.6, height=3.6, extra_height=0.0, layout=None):
     return fig, list(axes.flat[:n])
 
 
+def _outside_layout(artist):
+    """Labels may run past their panel: tight_layout should not shrink the panel for them."""
+    artist.set_in_layout(False)
+    return artist
+
+
 def _status_legend_handles(statuses):
     return [plt.Line2D([], [], linestyle="none", markersize=7, label=s, **STATUS_STYLE[s]) for s in statuses]
 
 
 # -- pareto -----------------------------------------------------------------
+def point_labels(study, rows):
+    """Grid variants named by the settings that vary (all of them named the
+    same: dt=1e-06,scheme=implicit -> dt=1e-06 when scheme is constant)."""
+    if "grid" not in study.doc["variants"]:
+        return {r["variant"]: r["variant"] for r in rows}
+    varying = [n for n in study.setting_names if len({format_value(r["settings"].get(n)) for r in rows}) > 1]
+    return {r["variant"]: ",".join(f"{n}={format_value(r['settings'][n])}" for n in varying) or r["variant"]
+            for r in rows}
+
+
 def pareto(chart, study, rows):
     metrics = [study.metric(n) for n in chart["metrics"]]
-    fig, axes = _grid(len(metrics), extra_height=0.9)
+    names = point_labels(study, rows)
+    fig, axes = _grid(len(metrics), width=5.4, height=4.2, extra_height=0.9)
     walls = [r["wall_time_s"] for r in rows]
     log_x = _auto_log(walls, chart.get("log_x"))
+    walls_f = [w for w in walls if _finite(w) and (w > 0 or not log_x)]
     for ax, m in zip(axes, metrics):
         good = [r for r in rows if r["status"] == "completed" and _finite(r["metrics"][m.name]["error"])]
         apart = [r for r in rows if r not in good]
@@ -142,10 +161,15 @@ def pareto(chart, study, rows):
             ax.plot(fx, fy, "-", color="tab:orange", lw=1.8, zorder=2, label="Pareto front")
             ax.scatter(fx, fy, s=110, facecolors="none", edgecolors="tab:orange", lw=1.8, zorder=4)
         label_all = len(rows) <= LABEL_LIMIT
+        x_lo, x_hi = (min(walls_f), max(walls_f)) if walls_f else (0.0, 1.0)
         for k, i in enumerate(sorted(range(len(good)), key=lambda i: shown[i])):
             if label_all or i in front:
-                ax.annotate(good[i]["variant"], shown[i], xytext=(5, 5 if k % 2 == 0 else -11),
-                            textcoords="offset points", fontsize=7)
+                px = shown[i][0]
+                right = (math.log(px / x_lo) / math.log(x_hi / x_lo) if log_x and x_hi > x_lo > 0
+                         else (px - x_lo) / (x_hi - x_lo) if x_hi > x_lo else 0.0) > 0.5
+                _outside_layout(ax.annotate(names[good[i]["variant"]], shown[i],
+                                            xytext=(-5 if right else 5, 5 if k % 2 == 0 else -11),
+                                            textcoords="offset points", fontsize=7, ha="right" if right else "left"))
         # Unstable and failed variants: their error means nothing; a strip above the panel, at their wall time.
         strip = ax.inset_axes([0.0, 1.02, 1.0, 0.13], sharex=ax)
         strip.set_yticks([])
@@ -156,10 +180,11 @@ def pareto(chart, study, rows):
             xs = [r for r in apart if r["status"] == status and _finite(r["wall_time_s"])]
             if xs:
                 strip.scatter([r["wall_time_s"] for r in xs], [0.5] * len(xs), s=45, zorder=5, **STATUS_STYLE[status])
-                ax.scatter([], [], label=f"{status} (above: error not meaningful)", **STATUS_STYLE[status])
-                for r in xs:
-                    strip.annotate(r["variant"], (r["wall_time_s"], 0.5), xytext=(6, -3), textcoords="offset points",
-                                   fontsize=6, color=STATUS_STYLE[status]["color"])
+                ax.scatter([], [], label=f"{len(xs)} {status} (above: error not meaningful)", **STATUS_STYLE[status])
+                if len(apart) <= STRIP_LABEL_LIMIT:
+                    for r in xs:
+                        _outside_layout(strip.annotate(names[r["variant"]], (r["wall_time_s"], 0.5), xytext=(6, -3),
+                                       textcoords="offset points", fontsize=6, color=STATUS_STYLE[status]["color"]))
         if log_x:
             ax.set_xscale("log")
         if log_y:
@@ -179,7 +204,7 @@ def pareto(chart, study, rows):
         ax.set_xlabel("wall time [s]")
         ax.set_ylabel(error_label(m))
         ax.grid(True, which="major", alpha=0.3)
-        ax.legend(fontsize=7, loc="lower left")
+        ax.legend(fontsize=7, loc="best", framealpha=0.7)
     suptitle(fig, chart, "Error against cost: the Pareto front", study)
     fig.tight_layout()
     return fig
@@ -248,8 +273,9 @@ def sweep(chart, study, rows):
                 ax.set_ylabel(error_label(m))
             _set_x_range(ax, list(pos.values()), log_x)
             ax.set_ylim(ax.get_ylim())  # from the completed points: failures are drawn inside them
-            for series_members in series.values():
-                _mark_failures(ax, sorted(series_members, key=lambda r: pos[r["settings"][x]]), x, pos, m, field)
+            for k, (key, members) in enumerate(sorted(series.items())):
+                _mark_failures(ax, sorted(members, key=lambda r: pos[r["settings"][x]]), x, pos, m, field,
+                               colors[k % len(colors)])
             if labels is not None:
                 ax.set_xticks(range(len(labels)))
                 ax.set_xticklabels(labels, rotation=30, ha="right")
@@ -257,7 +283,10 @@ def sweep(chart, study, rows):
             ax.grid(True, alpha=0.3)
             handles, names = ax.get_legend_handles_labels()
             extra = _status_legend_handles(statuses)
-            ax.legend(handles + extra, names + statuses, fontsize=7)
+            if len(handles) + len(extra) <= 5:
+                ax.legend(handles + extra, names + statuses, fontsize=7, loc="best", framealpha=0.7)
+            elif c == len(metrics) - 1:  # many series: one legend, beside the last column
+                ax.legend(handles + extra, names + statuses, fontsize=7, loc="upper left", bbox_to_anchor=(1.02, 1.0))
     suptitle(fig, chart, f"Metrics against {x}", study)
     fig.tight_layout()
     return fig
@@ -275,10 +304,11 @@ def _set_x_range(ax, xs, log_x):
         ax.set_xlim(lo - pad, hi + pad)
 
 
-def _mark_failures(ax, members, x, pos, m, field):
-    """Unstable and failed points: at their value where it lies in the range
-    of the completed ones, else on the panel's top or bottom edge with the
-    value written beside; the first one of a series labelled with its failure."""
+def _mark_failures(ax, members, x, pos, m, field, color):
+    """Unstable and failed points, in the series' colour with the status's
+    marker and edge: at their value where it lies in the range of the
+    completed ones, else on the panel's top or bottom edge. The first one of
+    a series is labelled with its failure (and its value if off the range)."""
     edge = mtransforms.blended_transform_factory(ax.transData, ax.transAxes)
     lo, hi = ax.get_ylim()
     first = True
@@ -286,26 +316,34 @@ def _mark_failures(ax, members, x, pos, m, field):
         if r["status"] == "completed":
             continue
         style = STATUS_STYLE[r["status"]]
+        marker = {"marker": style["marker"], "s": 80, "zorder": 5, "linewidths": 1.6}
+        if r["status"] == "unstable":  # filled: the series' colour inside the status's
+            marker.update(edgecolors=style["color"], facecolors=color)
+        else:
+            marker.update(color=style["color"])
         px = pos[r["settings"][x]]
         v = r["metrics"][m.name].get(field)
         note = ""
         if _finite(v) and lo <= v <= hi:
-            ax.scatter([px], [v], s=70, zorder=5, **style)
+            ax.scatter([px], [v], **marker)
             at, coords, up = (px, v), ax.transData, (v - lo) < 0.5 * (hi - lo)
         else:
             top = _finite(v) and v > hi
             y = 0.96 if top else 0.04
-            ax.scatter([px], [y], transform=edge, s=70, zorder=5, clip_on=False, **style)
+            ax.scatter([px], [y], transform=edge, clip_on=False, **marker)
             at, coords, up = (px, y), edge, not top
             note = f" ({field} {v:.3g})" if _finite(v) else ""
-        if first or note:
+        if first:
             failure = r.get("failure") or {}
-            text = r["status"] + (f": {failure['check']}" if first and failure.get("check") else "") + note
-            if first and _finite(failure.get("suggested_dt")):
+            text = r["status"] + (f": {failure['check']}" if failure.get("check") else "") + note
+            if _finite(failure.get("suggested_dt")):
                 text += f"\nsuggested dt {failure['suggested_dt']:.3g} s"
-            ax.annotate(text, at, xycoords=coords, xytext=(-8, 12 if up else -12), textcoords="offset points",
-                        fontsize=7, ha="right", va="bottom" if up else "top", color=style["color"],
-                        arrowprops={"arrowstyle": "-", "color": style["color"], "lw": 0.8})
+            # Text towards the panel's middle, so that it stays inside the figure.
+            left_half = ax.transAxes.inverted().transform(ax.transData.transform((px, lo)))[0] < 0.5
+            _outside_layout(ax.annotate(text, at, xycoords=coords, xytext=(8 if left_half else -8, 12 if up else -12),
+                        textcoords="offset points", fontsize=7, ha="left" if left_half else "right",
+                        va="bottom" if up else "top", color=style["color"],
+                        arrowprops={"arrowstyle": "-", "color": style["color"], "lw": 0.8}))
             first = False
 
 
@@ -335,7 +373,10 @@ def stability_map(chart, study, rows):
     norm = None
     cmap = plt.get_cmap("Greens")
     if errors:
-        lo, hi = min(errors), max(errors)
+        # At most six decades of shading: an error of 1e-300 (a decay to
+        # nothing, exact to round-off) is not 290 decades better than 1e-10.
+        hi = max(errors)
+        lo = max(min(errors), hi * 1e-6)
         log = chart.get("log_y", hi > 20 * lo)
         norm = mcolors.LogNorm(lo, hi if hi > lo else lo * 10) if log else mcolors.Normalize(0, hi)
     for ax, p in zip(axes, ps):
@@ -395,9 +436,10 @@ def bars(chart, study, rows):
         ax.bar(positions, heights, color=colors, hatch=None)
         for pos_, r, h, v in zip(positions, rows, heights, vals):
             if r["status"] != "completed" or not _finite(v):
-                ax.annotate(r["status"] if _finite(v) else f"{r['status']}: no value", (pos_, max(h, 0.0)),
+                text = r["status"] if _finite(v) else f"{r['status']}: no value"
+                _outside_layout(ax.annotate(text, (pos_, max(h, 0.0)),
                             xytext=(0, 3), textcoords="offset points", ha="center", va="bottom", fontsize=7,
-                            color="black")
+                            color="black"))
         if field == "value":
             refs = {r["metrics"][m.name]["reference"] for r in rows if _finite(r["metrics"][m.name].get("reference"))}
             if len(refs) == 1:

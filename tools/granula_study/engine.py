@@ -289,7 +289,8 @@ def run_variants(study, to_run, texts, granula, runs_dir, jobs, threads, fingerp
             assert isinstance(event, Finished)
             job = event.job
             if event.interrupted:
-                status, error, failure = "failed", f"interrupted (signal {event.exit_code - 128}); runs again next time", None
+                status, failure = "failed", None
+                error = f"interrupted (signal {event.exit_code - 128}); runs again next time"
             else:
                 status, error, failure = classify(event.exit_code, job.run_dir, job.log)
             stamp = {"variant": job.variant, "status": status, "error": error, "failure": failure,

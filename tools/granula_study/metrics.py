@@ -200,7 +200,8 @@ def column_of(run, file, spec_column, column_expr, where):
         if col.numeric and isinstance(wanted, (int, float)) and not isinstance(wanted, bool):
             keep = [i for i in keep if col[i] == float(wanted)]
         else:
-            keep = [i for i in keep if str(col[i]) == (str(wanted).lower() if isinstance(wanted, bool) else str(wanted))]
+            text = str(wanted).lower() if isinstance(wanted, bool) else str(wanted)
+            keep = [i for i in keep if str(col[i]) == text]
     if column_expr is not None:
         numeric = {k: v for k, v in table.items() if v.numeric}
         try:
@@ -247,7 +248,8 @@ def raw_value(metric, run):
                 node = node[int(token)]
             else:
                 keys = ", ".join(node) if isinstance(node, dict) else ""
-                raise MetricError(f"summary.json has nothing at {spec['summary']}" + (f"; keys there: {keys}" if keys else ""))
+                raise MetricError(f"summary.json has nothing at {spec['summary']}"
+                                  + (f"; keys there: {keys}" if keys else ""))
         if isinstance(node, bool) or not isinstance(node, (int, float)):
             raise MetricError(f"summary.json{spec['summary']} is {json.dumps(node)[:40]}, not a number")
         return float(node)

@@ -12,7 +12,7 @@ import difflib
 import itertools
 import json
 import re
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 
 from .expr import Expr, ExprError
 
@@ -103,7 +103,6 @@ class Variant:
     operations: list
     dir: str = ""
     defined_at: str = ""  # where in the study file
-    extra: dict = field(default_factory=dict)
 
 
 @dataclass
@@ -166,7 +165,8 @@ class Study:
     # -- variants ---------------------------------------------------------
     def _check_pointer(self, at, pointer):
         if not isinstance(pointer, str) or not pointer.startswith("/"):
-            self.problem(at, f"expected a JSON pointer into the run config (starting with /), got {json.dumps(pointer)}")
+            self.problem(at, "expected a JSON pointer into the run config (starting with /), got "
+                         + json.dumps(pointer))
             return False
         if re.search(r"~[^01]|~$", pointer):
             self.problem(at, f"bad escape in {pointer}: ~ must be followed by 0 or 1")
@@ -211,7 +211,8 @@ class Study:
                 for k in item.get("settings", {}):
                     if not _IDENTIFIER.match(k):
                         self.problem(f"{at}/settings/{escape(k)}",
-                                     "a setting's name must be an identifier (letters, digits, _; not starting with a digit)")
+                                     "a setting's name must be an identifier (letters, digits, _; "
+                                     "not starting with a digit)")
                 variants.append(Variant(item["name"], dict(item.get("settings", {})), ops, defined_at=at))
             names = [v.name for v in variants]
             for i, n in enumerate(names):
@@ -253,7 +254,8 @@ class Study:
         for name, spec in specs.items():
             at = "/metrics/" + escape(name)
             if not _IDENTIFIER.match(name):
-                self.problem(at, "a metric's name must be an identifier (letters, digits, _; not starting with a digit)")
+                self.problem(at, "a metric's name must be an identifier (letters, digits, _; "
+                             "not starting with a digit)")
             elif name in FIXED_COLUMNS or name in RUN_VALUES or name in self.setting_names or name.endswith("_error"):
                 self.problem(at, f'the metric name "{name}" is taken (a column of study.csv, a run value or a setting,'
                              ' or ends in _error)')
@@ -263,14 +265,13 @@ class Study:
             allowed = SOURCE_KEYS[source] | COMMON_KEYS
             for key in spec:
                 if key not in allowed:
-                    self.problem(f"{at}/{escape(key)}", f"not used by {_article(source)} {source} metric; allowed here: "
+                    self.problem(f"{at}/{escape(key)}",
+                                 f"not used by {_article(source)} {source} metric; allowed here: "
                                  + ", ".join(f'"{k}"' for k in sorted(allowed)))
             m = Metric(name, spec, source)
             if source in ("timeseries", "csv") and "reduce" not in spec:
                 self.problem(at, f'a {source} metric needs "reduce" (first, last, mean, min, max, std, cv, median,'
                              ' count, sum)')
-            if source == "timeseries" and spec.get("reduce") in ("cv", "median", "count", "sum"):
-                pass  # allowed: every reduction works on any column
             if "window" in spec and spec["window"][0] > spec["window"][1]:
                 self.problem(at + "/window", f"expected [t0, t1] with t0 <= t1, got {json.dumps(spec['window'])}")
             if source == "csv":
@@ -369,7 +370,8 @@ class Study:
                     self.problem(f"{at}/metric", f'"{c["metric"]}" has no reference, so no error to shade the cells by')
             for key in ("x", "y", "panels"):
                 if key in c and c[key] not in self.setting_names:
-                    self.problem(f"{at}/{key}", f'no setting named "{c[key]}"' + did_you_mean(c[key], self.setting_names)
+                    self.problem(f"{at}/{key}", f'no setting named "{c[key]}"'
+                                 + did_you_mean(c[key], self.setting_names)
                                  + ("; settings: " + ", ".join(f'"{s}"' for s in self.setting_names)
                                     if self.setting_names else "; the variants have no settings"))
             chart = dict(c)
