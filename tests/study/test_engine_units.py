@@ -28,6 +28,8 @@ class ExprTest(unittest.TestCase):
         self.assertEqual(Expr("min(3, 1, 2) + max(4, 6) + abs(-2)").evaluate({}), 9.0)
         self.assertAlmostEqual(Expr("log(exp(2)) + log10(1000)").evaluate({}), 5.0, places=14)
         self.assertAlmostEqual(Expr("pi / 2").evaluate({}), math.pi / 2, places=15)
+        # cos(60 deg) = 1/2, sin(30 deg) = 1/2, tan(45 deg) = 1
+        self.assertAlmostEqual(Expr("cos(60 * pi / 180) + sin(30 * pi / 180) + tan(pi / 4)").evaluate({}), 2.0, places=14)
         self.assertEqual(Expr("a * b").names, {"a", "b"})
         self.assertEqual(Expr("sqrt(pi * x)").names, {"x"})
 
@@ -162,6 +164,49 @@ class StudyTest(unittest.TestCase):
                          '/charts/0/metrics/0: no metric named "rr"',
                          '/charts/1/metrics/0: "ke_end" has no reference'):
             self.assertIn(expected, text)
+
+
+class MatchReferenceTest(unittest.TestCase):
+    """{"reference": {"match": {...}}}: a reference per group of variants."""
+
+    def doc(self, match):
+        return study(metrics={"f": {"expr": "dt * 1e6 + scheme_index",
+                                    "reference": {"match": match}}},
+                     variants={"list": [
+                         {"name": f"{scheme} dt={dt:g}", "settings": {"dt": dt, "scheme": scheme,
+                                                                         "scheme_index": k}}
+                         for k, scheme in enumerate(["explicit", "implicit"]) for dt in (1e-6, 2e-6)]})
+
+    def test_each_variant_gets_the_one_with_the_matched_settings(self):
+        s = Study(self.doc({"dt": 1e-6}))
+        self.assertEqual(s.metric("f").match_reference,
+                         {"explicit dt=1e-06": "explicit dt=1e-06", "explicit dt=2e-06": "explicit dt=1e-06",
+                          "implicit dt=1e-06": "implicit dt=1e-06", "implicit dt=2e-06": "implicit dt=1e-06"})
+        # Values f = dt/1e-6 + scheme_index: explicit 1, 2; implicit 2, 3. Errors
+        # against the same scheme's dt = 1e-6: 0, 1/1; 0, 1/2.
+        from granula_study.metrics import compute_all
+        rows = [{"variant": v.name, "status": "completed", "settings": v.settings, "run_values": {}}
+                for v in s.variants]
+        compute_all(s, rows, {r["variant"]: None for r in rows})
+        errors = {r["variant"]: r["metrics"]["f"]["error"] for r in rows}
+        self.assertEqual(errors["explicit dt=1e-06"], 0.0)
+        self.assertAlmostEqual(errors["explicit dt=2e-06"], 1.0, places=12)
+        self.assertEqual(errors["implicit dt=1e-06"], 0.0)
+        self.assertAlmostEqual(errors["implicit dt=2e-06"], 0.5, places=12)
+        # An unstable reference leaves its group without an error, saying why.
+        rows[2]["status"] = "unstable"
+        compute_all(s, rows, {r["variant"]: None for r in rows})
+        self.assertTrue(math.isnan(rows[3]["metrics"]["f"]["error"]))
+        self.assertIn("is unstable", rows[3]["metrics"]["f"]["problem"])
+
+    def test_unknown_settings_and_missing_groups_are_refused(self):
+        with self.assertRaises(StudyError) as c:
+            Study(self.doc({"dtt": 1e-6}), "s.json")
+        self.assertIn('/metrics/f/reference/match/dtt: no setting named "dtt"; did you mean "dt"?', str(c.exception))
+        with self.assertRaises(StudyError) as c:
+            Study(self.doc({"dt": 5e-6}), "s.json")
+        self.assertIn('/metrics/f/reference/match: variant "explicit dt=1e-06" has no reference: '
+                      'no variant has its settings with dt=5e-06', str(c.exception))
 
 
 class ParetoTest(unittest.TestCase):

@@ -2,7 +2,8 @@
 """A small, safe arithmetic evaluator for study files (no eval()).
 
 Allowed: numbers, names, + - * / **, unary minus and plus, parentheses, the
-functions sqrt, exp, log (natural), log10, abs, min, max, and the constant pi.
+functions sqrt, exp, log (natural), log10, abs, min, max, sin, cos, tan (radians),
+and the constant pi.
 Names are looked up in the mapping given to evaluate(). Arithmetic never
 raises: as in IEEE arithmetic, x / 0 is +-inf, 0 / 0 and sqrt(-1) are nan,
 log(0) is -inf. Standard library only, so that a study runs (and writes its
@@ -74,6 +75,10 @@ FUNCTIONS = {  # name: (function, number of arguments; -1: one or more)
     "abs": (abs, 1),
     "min": (_min, -1),
     "max": (_max, -1),
+    # Angles in radians (a contact angle in degrees: cos(theta * pi / 180)).
+    "sin": (lambda x: NAN if math.isinf(x) else math.sin(x), 1),
+    "cos": (lambda x: NAN if math.isinf(x) else math.cos(x), 1),
+    "tan": (lambda x: NAN if math.isinf(x) else math.tan(x), 1),
 }
 CONSTANTS = {"pi": math.pi}
 
@@ -139,7 +144,7 @@ class Expr:
                 self._check(a)
         else:
             raise ExprError(f"{self.text!r}: {type(node).__name__} is not allowed; "
-                            "only numbers, names, + - * / **, and sqrt exp log log10 abs min max pi")
+                            "only numbers, names, + - * / **, and sqrt exp log log10 abs min max sin cos tan pi")
 
     def evaluate(self, env):
         """The value (a float) for the variables in `env`. A name missing from

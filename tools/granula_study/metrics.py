@@ -322,6 +322,12 @@ def compute_all(study, rows, runs):
                         entry["problem"] = entry["problem"] or f"the reference variant is {ref_row['status']}"
                         continue
                     r = ref_row["metrics"][metric.name]["value"]
+                elif "match" in ref:
+                    other = by_name[metric.match_reference[row["variant"]]]
+                    if other["status"] != "completed":
+                        entry["problem"] = entry["problem"] or f'the reference variant {other["variant"]} is {other["status"]}'
+                        continue
+                    r = other["metrics"][metric.name]["value"]
                 elif "value" in ref:
                     r = float(ref["value"])
                 else:

@@ -113,6 +113,7 @@ class Metric:
     expr: Expr = None          # expr metrics
     column_expr: Expr = None   # csv / distribution with column_expr
     reference_expr: Expr = None
+    match_reference: dict = None  # {"match": ...}: variant name -> its reference's name
 
     @property
     def reference(self):
@@ -228,6 +229,28 @@ class Study:
             v.dir = d
         return variants
 
+    def _match_references(self, at, match):
+        """{variant name: its reference's name} for a {"match": {...}} reference;
+        every variant must have one."""
+        for k in match:
+            if k not in self.setting_names:
+                self.problem(f"{at}/{escape(k)}", f'no setting named "{k}"' + did_you_mean(k, self.setting_names))
+        if any(k not in self.setting_names for k in match):
+            return {}
+        key = lambda settings: json.dumps({k: settings.get(k) for k in self.setting_names}, sort_keys=True)
+        by_settings = {key(v.settings): v.name for v in self.variants}
+        refs = {}
+        for v in self.variants:
+            wanted = dict(v.settings)
+            wanted.update(match)
+            name = by_settings.get(key(wanted))
+            if name is None:
+                self.problem(at, f'variant "{v.name}" has no reference: no variant has its settings with '
+                             + ", ".join(f"{k}={format_value(x)}" for k, x in match.items()))
+                return {}
+            refs[v.name] = name
+        return refs
+
     def _check_names(self):
         if self.reference_variant is not None:
             names = [v.name for v in self.variants]
@@ -296,6 +319,8 @@ class Study:
                 self.problem(at + "/reference", "\"variant\" needs \"reference_variant\" at the top of the study")
             if isinstance(ref, dict) and "expr" in ref:
                 m.reference_expr = self._expr(at + "/reference/expr", ref["expr"])
+            if isinstance(ref, dict) and "match" in ref:
+                m.match_reference = self._match_references(at + "/reference/match", ref["match"])
             metrics[name] = m
         known = set(metrics) | set(self.setting_names) | set(RUN_VALUES)
         for m in metrics.values():
