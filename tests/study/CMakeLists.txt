@@ -21,3 +21,9 @@ set_tests_properties(study_end_to_end PROPERTIES LABELS study TIMEOUT 300 SKIP_R
   ENVIRONMENT "GRANULA_EXECUTABLE=$<TARGET_FILE:granula>;GRANULA_SOURCE_DIR=${CMAKE_SOURCE_DIR};GRANULA_TEST_SCRATCH=${CMAKE_CURRENT_BINARY_DIR}/scratch;PYTHONDONTWRITEBYTECODE=1;GRANULA_PLUGIN_PATH=")
 # The study file's schema and messages through load_study, without a process.
 granula_add_test(study_file_tests SOURCES study_file_test.cpp LABELS study)
+# Every study in configs/studies/ validates, every variant's config included.
+add_test(NAME shipped_studies_validate
+  COMMAND "${study_python}" "${CMAKE_CURRENT_SOURCE_DIR}/shipped_studies_test.py"
+  WORKING_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}")
+set_tests_properties(shipped_studies_validate PROPERTIES LABELS study TIMEOUT 300
+  ENVIRONMENT "GRANULA_EXECUTABLE=$<TARGET_FILE:granula>;GRANULA_SOURCE_DIR=${CMAKE_SOURCE_DIR};GRANULA_TEST_SCRATCH=${CMAKE_CURRENT_BINARY_DIR}/scratch;PYTHONDONTWRITEBYTECODE=1")
