@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: MIT
 // The granula command line: dispatches to one command_<name>.cpp per command
 // (run, check, plugins, plot). See docs/cli.md.
-// Exit codes: 0 ok, 1 a config, scene or plugin error, 2 a usage error.
+// Exit codes: 0 ok, 1 a config, scene or plugin error, 2 a usage error,
+// 3 a run stopped by the stability guard.
 #include <iostream>
 #include <string>
 #include <vector>
@@ -15,6 +16,7 @@
 #include "config/config.hpp"
 #include "plugin_host/plugin_registry.hpp"
 #include "sim/run.hpp"
+#include "sim/stability_guard.hpp"
 
 namespace {
 
@@ -41,7 +43,8 @@ constexpr const char* kHelp =
     "'granula COMMAND --help' lists a command's options. Plugins are searched in\n"
     "--plugin-path folders, then GRANULA_PLUGIN_PATH (':'-separated), then\n"
     "<granula's folder>/../lib/granula/plugins.\n"
-    "exit codes: 0 ok, 1 config/scene/plugin error, 2 usage error\n";
+    "exit codes: 0 ok, 1 config/scene/plugin error, 2 usage error,\n"
+    "  3 run stopped by the stability guard (summary.json says why; docs/stability.md)\n";
 
 int dispatch(int argc, char** argv) {
   if (argc < 2) throw UsageError("no command given");
@@ -71,6 +74,9 @@ int main(int argc, char** argv) {
   } catch (const UsageError& e) {
     std::cerr << "error: " << e.what() << "\n" << kUsage;
     return 2;
+  } catch (const granula::kernel::StabilityError& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return 3;
   } catch (const granula::kernel::ConfigError& e) {
     std::cerr << e.what() << "\n";
     return 1;

@@ -54,6 +54,7 @@ void RunOutput::write_timeseries_header(const std::vector<std::string>& names) {
 }
 
 void RunOutput::write_timeseries_row(std::uint64_t step, double time, const std::vector<double>& values) {
+  last_row_step_ = static_cast<std::int64_t>(step);
   fmt::print(timeseries_, "{},{:.17g}", step, time);
   for (double v : values) fmt::print(timeseries_, ",{:.17g}", v);
   std::fputc('\n', timeseries_);
@@ -66,8 +67,12 @@ void RunOutput::write_contacts(const std::vector<EndedContact>& contacts) {
                c.t_start, c.t_end, c.t_end - c.t_start, c.max_overlap, c.max_normal_force);
 }
 
-void RunOutput::write_particles_final(Simulation& sim) {
-  const std::filesystem::path path = dir_ / "particles_final.csv";
+void RunOutput::write_particles_final(Simulation& sim) { write_particles(sim, "particles_final.csv"); }
+
+void RunOutput::write_particles_failed(Simulation& sim) { write_particles(sim, "particles_failed.csv"); }
+
+void RunOutput::write_particles(Simulation& sim, const char* name) {
+  const std::filesystem::path path = dir_ / name;
   const std::filesystem::path tmp = path.string() + ".tmp";
   std::FILE* f = open_or_throw(tmp);
   sim.with_output_context(0, true, [&](const OutputContext& ctx) { write_particle_csv(f, ctx); });
@@ -75,8 +80,31 @@ void RunOutput::write_particles_final(Simulation& sim) {
   std::filesystem::rename(tmp, path);
 }
 
+void RunOutput::set_failure(const std::string& message, const nlohmann::json& failure, std::uint64_t steps, double time) {
+  const bool first = failure_.is_null();
+  failure_ = {{"error", message}, {"failure", failure}};
+  if (first) write_summary({{"steps", steps}, {"simulated_time", time}});
+}
+
 void RunOutput::write_summary(const nlohmann::json& summary) {
-  write_file_atomically(dir_ / "summary.json", summary.dump(2) + "\n");
+  if (failure_.is_null()) {
+    write_file_atomically(dir_ / "summary.json", summary.dump(2) + "\n");
+    return;
+  }
+  nlohmann::json s = summary;
+  s["status"] = "failed";
+  s["error"] = failure_.at("error");
+  s["failure"] = failure_.at("failure");
+  write_file_atomically(dir_ / "summary.json", s.dump(2) + "\n");
+}
+
+nlohmann::json failure_record(const StabilityFailure& f) {
+  const auto name_or_null = [](const std::string& s) { return s.empty() ? nlohmann::json(nullptr) : nlohmann::json(s); };
+  return {{"kind", "stability"},           {"check", f.check},
+          {"step", f.step},                {"time", f.time},
+          {"particles", f.particles},      {"wall", name_or_null(f.wall)},
+          {"plugin", name_or_null(f.plugin)}, {"suggested_dt", f.suggested_dt},
+          {"dt", f.dt}};
 }
 
 void RunOutput::flush() {

@@ -7,6 +7,10 @@
 //   timeseries.csv        step,time, then every observable (kernel's, then plugins')
 //   contacts.csv          one row per ended contact
 //   particles_final.csv   the store at the end, every registered field
+// A run that fails in its time loop (the stability guard, or any error) writes
+// particles_failed.csv (the same format, the failing state) instead of
+// particles_final.csv, and its summary.json says "status": "failed" with
+// "error" and "failure" (docs/stability.md).
 #include <cstdio>
 #include <filesystem>
 #include <string>
@@ -15,6 +19,7 @@
 #include <nlohmann/json.hpp>
 
 #include "sim/contact_log.hpp"
+#include "sim/stability_guard.hpp"
 
 namespace granula::kernel {
 
@@ -33,6 +38,14 @@ class RunOutput {
   void write_timeseries_row(std::uint64_t step, double time, const std::vector<double>& values);
   void write_contacts(const std::vector<EndedContact>& contacts);
   void write_particles_final(Simulation& sim);
+  void write_particles_failed(Simulation& sim);
+  // The step of the last time-series row, or -1 before the first.
+  std::int64_t last_row_step() const { return last_row_step_; }
+  // Marks the run failed: every summary written from now on gets "status":
+  // "failed", "error": message and "failure": failure. The first call also
+  // writes a summary of just these (and steps, simulated_time), so that one
+  // exists even if the full summary cannot be made.
+  void set_failure(const std::string& message, const nlohmann::json& failure, std::uint64_t steps, double time);
   void write_summary(const nlohmann::json& summary);
   void flush();
 
@@ -40,7 +53,15 @@ class RunOutput {
   std::filesystem::path dir_;
   std::FILE* timeseries_ = nullptr;
   std::FILE* contacts_ = nullptr;
+  std::int64_t last_row_step_ = -1;
+  nlohmann::json failure_;  // null while the run has not failed
+  void write_particles(Simulation& sim, const char* name);
 };
+
+// summary.json's "failure" object for a stability trip: kind "stability",
+// check, step, time, particles (ids), wall (name or null), plugin (instance
+// name or null), suggested_dt, dt.
+nlohmann::json failure_record(const StabilityFailure& failure);
 
 // Writes text to path via a temporary file and a rename, so a reader never
 // sees a half-written file under the final name.

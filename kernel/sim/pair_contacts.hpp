@@ -51,6 +51,9 @@ class PairContacts {
 
   // The batch's force outputs (force on i per pair), for per-plugin shares.
   const std::vector<Vec3>& forces() const { return f_; }
+  // The batch's geometry of the last build (i, j, gap, ...), or nullptr
+  // before the first; read-only (the stability guard scans the gaps).
+  const PairColumns* geometry() const { return cols_; }
 
  private:
   // A pair that entered the batch without a slot: its batch column and list entry.

@@ -6,6 +6,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <exception>
 
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>
@@ -14,6 +15,7 @@
 #include "plugin_host/plugin_registry.hpp"
 #include "sim/plugin_accounting.hpp"
 #include "sim/scene_builder.hpp"
+#include "sim/stability_guard.hpp"
 
 namespace granula::kernel {
 
@@ -113,44 +115,86 @@ int run_simulation(const LoadedConfig& config, const RunOptions& options, Plugin
   // Steps between outputs (the schema keeps output.interval > 0).
   const std::uint64_t output_every =
       std::max<std::uint64_t>(1, static_cast<std::uint64_t>(std::llround(s.output_interval / s.dt)));
-  while (sim->step_index() < s.steps) {
-    sim->step();
-    const std::uint64_t k = sim->step_index();
-    if (k == warmup) {
-      timed_start = Clock::now();
-      timed_ps_start = sim->particle_steps();
-    }
-    if (k % output_every == 0 || k == s.steps) {
-      const ObservableTable& row = sim->observe();
-      out.write_timeseries_row(k, sim->time(), row.values);
-      means.add(row.values);
-      out.write_contacts(sim->take_ended_contacts());
-      if (k % output_every == 0) sim->write_outputs(frame++, false);
-      out.flush();
-    }
-    if (s.progress && s.progress_interval_s > 0) {
-      const auto now = Clock::now();
-      if (std::chrono::duration<double>(now - last_progress).count() >= s.progress_interval_s) {
-        last_progress = now;
-        const double elapsed = std::chrono::duration<double>(now - start).count();
-        const double rate = static_cast<double>(k) / elapsed;
-        spdlog::info("step {}/{} ({:.1f}%)  t = {:.6g} s  {:.4g} steps/s  {:.3g} M particle-steps/s  left {}", k, s.steps,
-                     100.0 * static_cast<double>(k) / static_cast<double>(s.steps), sim->time(), rate,
-                     static_cast<double>(sim->particle_steps()) / elapsed / 1e6,
-                     format_duration(static_cast<double>(s.steps - k) / rate));
+  // A failure in the loop (the stability guard, or any error) leaves what was
+  // written valid and writes the failing state: its time-series row, the
+  // ended contacts, the writers' last frame, particles_failed.csv. A guard
+  // trip asks for it before its diagnosis (docs/stability.md).
+  bool failed_state_written = false;
+  const auto write_failed_state = [&](std::uint64_t step, double time) {
+    failed_state_written = true;
+    const auto attempt = [](const char* what, auto&& f) {
+      try {
+        f();
+      } catch (const std::exception& e) {
+        spdlog::error("writing {} of the failed run failed: {}", what, e.what());
+      }
+    };
+    attempt("the time-series row", [&] {
+      if (out.last_row_step() != static_cast<std::int64_t>(step))
+        out.write_timeseries_row(step, time, sim->observe().values);
+    });
+    attempt("contacts.csv", [&] { out.write_contacts(sim->take_ended_contacts()); });
+    attempt("the writers' last frame", [&] { sim->write_outputs(frame, true); });
+    attempt("particles_failed.csv", [&] { out.write_particles_failed(*sim); });
+    out.flush();
+  };
+  sim->on_stability_trip([&](const StabilityFailure& f) { write_failed_state(f.step, f.time); });
+  std::exception_ptr failure;
+  try {
+    while (sim->step_index() < s.steps) {
+      sim->step();
+      const std::uint64_t k = sim->step_index();
+      if (k == warmup) {
+        timed_start = Clock::now();
+        timed_ps_start = sim->particle_steps();
+      }
+      if (k % output_every == 0 || k == s.steps) {
+        const ObservableTable& row = sim->observe();
+        out.write_timeseries_row(k, sim->time(), row.values);
+        means.add(row.values);
+        out.write_contacts(sim->take_ended_contacts());
+        if (k % output_every == 0) sim->write_outputs(frame++, false);
+        out.flush();
+      }
+      if (s.progress && s.progress_interval_s > 0) {
+        const auto now = Clock::now();
+        if (std::chrono::duration<double>(now - last_progress).count() >= s.progress_interval_s) {
+          last_progress = now;
+          const double elapsed = std::chrono::duration<double>(now - start).count();
+          const double rate = static_cast<double>(k) / elapsed;
+          spdlog::info("step {}/{} ({:.1f}%)  t = {:.6g} s  {:.4g} steps/s  {:.3g} M particle-steps/s  left {}", k,
+                       s.steps, 100.0 * static_cast<double>(k) / static_cast<double>(s.steps), sim->time(), rate,
+                       static_cast<double>(sim->particle_steps()) / elapsed / 1e6,
+                       format_duration(static_cast<double>(s.steps - k) / rate));
+        }
       }
     }
+  } catch (const StabilityError& e) {
+    failure = std::current_exception();
+    out.set_failure(e.what(), failure_record(e.failure()), sim->step_index(), sim->time());
+  } catch (const std::exception& e) {
+    failure = std::current_exception();
+    if (!failed_state_written) write_failed_state(sim->step_index(), sim->time());
+    out.set_failure(e.what(), {{"kind", "error"}, {"step", sim->step_index()}, {"time", sim->time()}},
+                    sim->step_index(), sim->time());
   }
   const auto end = Clock::now();
   const double wall = std::chrono::duration<double>(end - start).count();
   const double timed_wall = std::chrono::duration<double>(end - timed_start).count();
-  sim->write_outputs(frame, true);
-  out.write_contacts(sim->take_ended_contacts());
-  out.write_particles_final(*sim);
+  if (!failure) {
+    sim->write_outputs(frame, true);
+    out.write_contacts(sim->take_ended_contacts());
+    out.write_particles_final(*sim);
+  }
   const Accounting accounting = account(*sim, wall, sim->settings().min_force_share, means);
   out.write_summary(
       make_summary(*sim, accounting, wall, timed_wall, sim->particle_steps() - timed_ps_start, warmup, threads, n_initial));
   log_accounting(accounting);
+  if (failure) {
+    spdlog::warn("run failed at step {}; the output so far and the failing state (particles_failed.csv) are in {}",
+                 sim->step_index(), out_dir.string());
+    std::rethrow_exception(failure);
+  }
   spdlog::info("done: {} steps, {:.6g} s simulated in {:.2f} s wall; output in {}", sim->step_index(), sim->time(), wall,
                out_dir.string());
   return 0;

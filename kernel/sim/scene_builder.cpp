@@ -35,6 +35,14 @@ SimulationSettings read_settings(const LoadedConfig& config, const SceneOptions&
     s.steps = static_cast<std::uint64_t>(std::llround(duration / s.dt));
   }
   s.expected_impact_speed = time.at("expected_impact_speed").get<double>();
+  const json& guard = d.at("run").at("stability_guard");
+  s.guard.enabled = guard.at("enabled").get<bool>();
+  s.guard.check_every = guard.at("check_every").get<std::uint64_t>();
+  s.guard.max_overlap_fraction = guard.at("max_overlap_fraction").get<double>();
+  const std::string energy = guard.at("energy_check").get<std::string>();
+  s.guard.energy_check = energy == "on" ? EnergyCheck::kOn : energy == "off" ? EnergyCheck::kOff : EnergyCheck::kAuto;
+  s.guard.energy_growth_tolerance = guard.at("energy_growth_tolerance").get<double>();
+  s.guard.max_lost_fraction = guard.at("max_lost_fraction").get<double>();
   s.domain_min = vec3(d.at("domain").at("min"));
   s.domain_max = vec3(d.at("domain").at("max"));
   if (!(s.domain_min.x < s.domain_max.x && s.domain_min.y < s.domain_max.y && s.domain_min.z < s.domain_max.z))

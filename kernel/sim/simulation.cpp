@@ -64,6 +64,7 @@ void Simulation::declare_plugins() {
     Declarer d(*this, slot.name());
     call_plugin(slot, "declare", [&](Plugin& p) { p.declare(d); });
     if (d.changes_mass()) mass_change_roles_ |= slot.instance->roles();
+    note_energy_input(slot, d.changes_mass(), d.passive());
   }
 }
 
@@ -104,6 +105,7 @@ void Simulation::initialize() {
   const Ranges range = interaction_ranges();
   update_neighbors(true, range);
   compute_forces(range);
+  arm_stability_guard();
 }
 
 // ---- the step -----------------------------------------------------------------
@@ -188,6 +190,7 @@ void Simulation::remove_outside_domain() {
   keep.reserve(n);
   for (std::size_t i = 0; i < n; ++i)
     if (inside(store_.position[i])) keep.push_back(static_cast<std::int32_t>(i));
+  check_lost(keep, n);
   lost_ += n - keep.size();
   reorder_store(keep, n);
 }
@@ -289,6 +292,7 @@ void Simulation::kick(bool drift) {
 }
 
 void Simulation::step() {
+  if (guard_.energy_baseline_pending) take_energy_baseline();
   // 1. sources and sinks (and edits processes asked for last step)
   auto t0 = Clock::now();
   {
@@ -329,6 +333,7 @@ void Simulation::step() {
     stage_times_.processes += seconds_since(t0);
   }
   particle_steps_ += store_.size();
+  if (settings_.guard.enabled && step_ % settings_.guard.check_every == 0) check_stability();
 }
 
 // ---- observation and output -------------------------------------------------------

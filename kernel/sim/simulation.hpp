@@ -9,6 +9,7 @@
 //   5. processes after forces, second half kick, processes after integration
 //   6. observables and writers at output times
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -22,6 +23,7 @@
 #include "sim/pair_contacts.hpp"
 #include "sim/plugin_slot.hpp"
 #include "sim/scene_query.hpp"
+#include "sim/stability_guard.hpp"
 #include "walls/wall_contacts.hpp"
 #include "walls/wall_set.hpp"
 
@@ -29,6 +31,7 @@ namespace granula::kernel {
 
 struct SimulationSettings {
   double dt = 1e-6;
+  StabilityGuardSettings guard;  // /run/stability_guard
   std::uint64_t steps = 0;
   double output_interval = 0.0;  // simulated time between outputs (> 0)
   double progress_interval_s = 2.0;
@@ -123,6 +126,16 @@ class Simulation {
   // Force evaluations whose per-plugin shares were measured (plugin_accounting.hpp).
   std::uint64_t force_samples() const { return force_samples_; }
 
+  // Called when the stability guard trips, before it diagnoses (re-running the
+  // force plugins may touch their history): the caller writes the failing
+  // state. Then step() throws StabilityError; the simulation is not to be
+  // stepped further (the diagnosis may have taken it back a step).
+  void on_stability_trip(std::function<void(const StabilityFailure&)> write_state) {
+    write_failed_state_ = std::move(write_state);
+  }
+  // Whether the guard checks kinetic energy, and if not why (after initialize()).
+  const GuardState& stability_guard() const { return guard_; }
+
  private:
   class Declarer;
   class Setup;
@@ -150,6 +163,16 @@ class Simulation {
   StepContext step_context(bool sample);
   void collect_time_steps();
   void check_needs();
+  // The stability guard (stability_guard.cpp).
+  void note_energy_input(const PluginSlot& slot, bool changes_mass, bool passive);
+  void arm_stability_guard();
+  void take_energy_baseline();
+  void check_stability();
+  void check_lost(const std::vector<std::int32_t>& keep, std::size_t n);
+  [[noreturn]] void stability_trip(StabilityFailure failure);
+  void diagnose(StabilityFailure& failure);
+  void measure_force_plugins(StabilityFailure& failure);
+  void rewind_one_step();
 
   SimulationSettings settings_;
   ParticleStore store_;
@@ -186,6 +209,8 @@ class Simulation {
   // History fields that hold their pairs (wall contacts) in the batch.
   std::vector<PairHistoryId> pair_holds_, wall_holds_;
   std::vector<Vec3> snapshot_;
+  GuardState guard_;
+  std::function<void(const StabilityFailure&)> write_failed_state_;
   KernelSceneQuery scene_query_{store_, neighbors_, walls_};
 };
 

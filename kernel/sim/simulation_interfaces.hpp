@@ -65,7 +65,9 @@ class Simulation::Declarer final : public Declarations {
   void hold_wall_contacts(PairHistoryId field) override {
     hold(sim_.wall_holds_, field, sim_.walls_.history().fields().size());
   }
+  void passive_forces() override { passive_ = true; }
   bool changes_mass() const { return changes_mass_; }
+  bool passive() const { return passive_; }
 
  private:
   void provided(const std::string& key) { sim_.provided_fields_.push_back(key); }
@@ -79,6 +81,7 @@ class Simulation::Declarer final : public Declarations {
   Simulation& sim_;
   std::string plugin_;
   bool changes_mass_ = false;
+  bool passive_ = false;
 };
 
 class Simulation::Setup final : public SetupContext {

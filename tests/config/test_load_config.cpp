@@ -18,7 +18,12 @@ TEST(LoadConfig, ValidConfigPassesAndGetsDocumentedDefaults) {
   // The defaults docs/config.md promises.
   EXPECT_EQ(d["time"]["expected_impact_speed"], 5.0);
   EXPECT_EQ(d["neighbor"]["sort_every_rebuilds"], 2);
-  EXPECT_EQ(d["run"], json({{"threads", 0}, {"seed", 1}, {"warmup_steps", 0}}));
+  EXPECT_EQ(d["run"]["threads"], 0);
+  EXPECT_EQ(d["run"]["seed"], 1);
+  EXPECT_EQ(d["run"]["warmup_steps"], 0);
+  EXPECT_EQ(d["run"]["stability_guard"],
+            json({{"enabled", true}, {"check_every", 1}, {"max_overlap_fraction", 0.1}, {"energy_check", "auto"},
+                  {"energy_growth_tolerance", 0.01}, {"max_lost_fraction", 0.1}}));
   EXPECT_EQ(d["output"]["dir"], "out");
   EXPECT_EQ(d["output"]["progress_interval_s"], 2.0);
   EXPECT_EQ(d["output"]["contacts"], true);
