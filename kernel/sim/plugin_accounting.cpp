@@ -60,7 +60,8 @@ Accounting account(const Simulation& sim, double wall, double min_force_share, c
   const auto& st = sim.stage_times();
   a.kernel_stages = {{"sources", st.sources},       {"integration", st.integration}, {"neighbor", st.neighbor},
                      {"pair_geometry", st.pair_geometry}, {"wall_contacts", st.wall_contacts}, {"scatter", st.scatter},
-                     {"processes", st.processes}, {"output", st.output}};
+                     {"processes", st.processes}, {"output", st.output},
+                     {"stability_guard", st.stability_guard}};
   const ObservableTable& obs = sim.observable_table();
   for (std::size_t k = 0; k < obs.names.size(); ++k)
     if (ends_with(obs.names[k], "_number") && obs.units[k] == "1")

@@ -59,7 +59,8 @@ nlohmann::json make_summary(Simulation& sim, const Accounting& accounting, doubl
   const auto& st = sim.stage_times();
   s["stages_s"] = {{"sources", st.sources},       {"integration", st.integration},     {"neighbor", st.neighbor},
                    {"pair_geometry", st.pair_geometry}, {"wall_contacts", st.wall_contacts}, {"scatter", st.scatter},
-                   {"processes", st.processes},   {"output", st.output}};
+                   {"processes", st.processes},   {"output", st.output},
+                   {"stability_guard", st.stability_guard}};
   s["plugins"] = plugins_json(accounting);
   s["accounting"] = accounting_json(accounting);
   nlohmann::json ts = nlohmann::json::array();

@@ -285,10 +285,11 @@ void Simulation::defer_edits(Editor&& editor) {
   deferred_editor_->append(std::move(editor));
 }
 
-void Simulation::kick(bool drift) {
+double Simulation::kick(bool drift, bool probe_finite) {
   const auto t0 = Clock::now();
-  half_kick(store_, settings_.dt, drift, settings_.threads);
+  const double probe = half_kick(store_, settings_.dt, drift, settings_.threads, probe_finite);
   stage_times_.integration += seconds_since(t0);
+  return probe;
 }
 
 void Simulation::step() {
@@ -311,7 +312,14 @@ void Simulation::step() {
   }
   stage_times_.sources += seconds_since(t0);
   // 2. first half kick and drift; walls follow their motion exactly.
-  kick(/*drift=*/true);
+  // The guard checks at the end of every check_every-th step; the kicks sum
+  // what they update for its non-finite check. Sources and processes may have
+  // edited the state since the last check: it sees that before the neighbour
+  // search does.
+  const bool check = settings_.guard.enabled && (step_ + 1) % settings_.guard.check_every == 0;
+  const bool edited = (roles_ & (kRoleSource | kRoleProcess)) != 0;
+  const double drifted = kick(/*drift=*/true, check && edited);
+  if (!std::isfinite(drifted)) check_non_finite(step_ + 1);
   // Time from the step count, not by accumulation, so it does not drift.
   time_ = static_cast<double>(step_ + 1) * settings_.dt;
   walls_.set_time(time_);
@@ -321,7 +329,7 @@ void Simulation::step() {
   ++step_;
   compute_forces(range);
   // 5. second half kick, then processes after integration
-  kick(/*drift=*/false);
+  const double kicked = kick(/*drift=*/false, check);
   if (roles_ & kRoleProcess) {
     t0 = Clock::now();
     Editor editor;
@@ -333,7 +341,12 @@ void Simulation::step() {
     stage_times_.processes += seconds_since(t0);
   }
   particle_steps_ += store_.size();
-  if (settings_.guard.enabled && step_ % settings_.guard.check_every == 0) check_stability();
+  if (check) {
+    t0 = Clock::now();
+    if (!std::isfinite(kicked)) check_non_finite(step_);
+    check_stability();
+    stage_times_.stability_guard += seconds_since(t0);
+  }
 }
 
 // ---- observation and output -------------------------------------------------------

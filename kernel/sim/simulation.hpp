@@ -109,7 +109,7 @@ class Simulation {
 
   struct StageTimes {
     double sources = 0, integration = 0, neighbor = 0, pair_geometry = 0, wall_contacts = 0, scatter = 0,
-           processes = 0, output = 0;
+           processes = 0, output = 0, stability_guard = 0;
   };
   const StageTimes& stage_times() const { return stage_times_; }
   std::uint64_t particles_lost() const { return lost_; }
@@ -159,7 +159,7 @@ class Simulation {
   void call_force_plugin(PluginSlot& slot, const char* stage, bool sample, const Vec3* forces, std::size_t n, F&& call);
   // Edits a process asked for, applied at the start of the next step.
   void defer_edits(Editor&& editor);
-  void kick(bool drift);
+  double kick(bool drift, bool probe_finite);  // returns half_kick's probe
   StepContext step_context(bool sample);
   void collect_time_steps();
   void check_needs();
@@ -168,6 +168,7 @@ class Simulation {
   void arm_stability_guard();
   void take_energy_baseline();
   void check_stability();
+  void check_non_finite(std::uint64_t step);
   void check_lost(const std::vector<std::int32_t>& keep, std::size_t n);
   [[noreturn]] void stability_trip(StabilityFailure failure);
   void diagnose(StabilityFailure& failure);

@@ -7,6 +7,7 @@
 #include <omp.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 
@@ -71,18 +72,18 @@ double round_down_2_digits(double x) {
   return value(m);
 }
 
-ParticleScan scan_particles(const ParticleStore& s, bool energy, int threads) {
+ParticleScan scan_particles(const ParticleStore& s, bool energy, bool radius, int threads) {
   const std::size_t n = s.size();
   ParticleScan out;
-  if (n == 0) return out;
+  if (n == 0 || (!energy && !radius)) return out;
   struct Partial {
-    double probe = 0.0, ke = 0.0, r_min = kInf;
-    char pad[64 - 3 * sizeof(double)];  // one cache line per thread
+    double ke = 0.0, r_min = kInf;
+    char pad[64 - 2 * sizeof(double)];  // one cache line per thread
   };
-  const int team = kick_team(threads, n);
-  std::vector<Partial> part(static_cast<std::size_t>(team));
-  const Vec3* arrays[] = {s.position.data(), s.velocity.data(), s.angular_velocity.data(), s.force.data(),
-                          s.torque.data()};
+  std::array<Partial, 64> part{};  // no allocation in the step
+  const int team = std::min(kick_team(threads, n), static_cast<int>(part.size()));
+  const Vec3* v = s.velocity.data();
+  const Vec3* w = s.angular_velocity.data();
   const double* m = s.mass.data();
   const double* inertia = s.inertia.data();
   const double* r = s.radius.data();
@@ -91,35 +92,25 @@ ParticleScan scan_particles(const ParticleStore& s, bool energy, int threads) {
     const auto t = static_cast<std::size_t>(omp_get_thread_num());
     const auto nt = static_cast<std::size_t>(omp_get_num_threads());
     const std::size_t i0 = n * t / nt, i1 = n * (t + 1) / nt;
-    // A sum of every component is finite exactly when each one is (barring
-    // an overflow near 1e308, which only costs the scan that finds nothing).
-    double probe = 0.0;
-    for (const Vec3* a : arrays) {
-#pragma omp simd reduction(+ : probe)
-      for (std::size_t i = i0; i < i1; ++i) probe += a[i].x + a[i].y + a[i].z;
-    }
     double r_min = kInf;
+    if (radius) {
 #pragma omp simd reduction(min : r_min)
-    for (std::size_t i = i0; i < i1; ++i) r_min = std::min(r_min, r[i]);
+      for (std::size_t i = i0; i < i1; ++i) r_min = std::min(r_min, r[i]);
+    }
     double ke = 0.0;
     if (energy) {
-      const Vec3* v = s.velocity.data();
-      const Vec3* w = s.angular_velocity.data();
 #pragma omp simd reduction(+ : ke)
       for (std::size_t i = i0; i < i1; ++i) ke += m[i] * norm2(v[i]) + inertia[i] * norm2(w[i]);
     }
-    part[t].probe = probe;
     part[t].ke = 0.5 * ke;
     part[t].r_min = r_min;
   }
-  double probe = 0.0;
   out.min_radius = kInf;
-  for (const Partial& p : part) {  // in thread order: repeatable
-    probe += p.probe;
+  for (int t = 0; t < team; ++t) {  // in thread order: repeatable
+    const Partial& p = part[static_cast<std::size_t>(t)];
     out.kinetic_energy += p.ke;
     out.min_radius = std::min(out.min_radius, p.r_min);
   }
-  out.finite = std::isfinite(probe);
   return out;
 }
 
@@ -197,28 +188,39 @@ void Simulation::arm_stability_guard() {
 
 void Simulation::take_energy_baseline() {
   guard_.energy_baseline_pending = false;
-  guard_.kinetic_energy_max = scan_particles(store_, true, settings_.threads).kinetic_energy;
+  guard_.kinetic_energy_max = scan_particles(store_, true, false, settings_.threads).kinetic_energy;
+}
+
+void Simulation::check_non_finite(std::uint64_t step) {
+  std::size_t i = 0;
+  std::string fields;
+  if (!find_non_finite(store_, &i, &fields)) return;  // a sum that overflowed
+  StabilityFailure f;
+  f.check = "non_finite";
+  f.step = step;
+  f.indices = {i};
+  f.what = fmt::format(
+      "particle {} has a non-finite {}: position {} m, velocity {} m/s, angular velocity {} 1/s, force {} N, "
+      "torque {} N m",
+      store_.id[i], fields, vec(store_.position[i]), vec(store_.velocity[i]), vec(store_.angular_velocity[i]),
+      vec(store_.force[i]), vec(store_.torque[i]));
+  stability_trip(std::move(f));
 }
 
 void Simulation::check_stability() {
   const StabilityGuardSettings& g = settings_.guard;
-  const ParticleScan scan = scan_particles(store_, guard_.energy_active, settings_.threads);
-  StabilityFailure f;
-  std::size_t i = 0;
-  std::string fields;
-  if (!scan.finite && find_non_finite(store_, &i, &fields)) {
-    f.check = "non_finite";
-    f.indices = {i};
-    f.what = fmt::format(
-        "particle {} has a non-finite {}: position {} m, velocity {} m/s, angular velocity {} 1/s, "
-        "force {} N, torque {} N m",
-        store_.id[i], fields, vec(store_.position[i]), vec(store_.velocity[i]), vec(store_.angular_velocity[i]),
-        vec(store_.force[i]), vec(store_.torque[i]));
-    stability_trip(std::move(f));
+  // The smallest radius changes only where particles are inserted or a
+  // plugin changes radii: otherwise it is the last one found.
+  const bool radius = mass_change_roles_ != 0 || store_.next_id() != guard_.min_radius_next_id;
+  const ParticleScan scan = scan_particles(store_, guard_.energy_active, radius, settings_.threads);
+  if (radius) {
+    guard_.min_radius = scan.min_radius;
+    guard_.min_radius_next_id = store_.next_id();
   }
+  StabilityFailure f;
   // Overlaps: no entry can pass the limit while its gap is above this.
   const double limit = g.max_overlap_fraction;
-  const double threshold = -limit * scan.min_radius;
+  const double threshold = -limit * guard_.min_radius;
   const double* r = store_.radius.data();
   double worst = limit;
   std::int64_t worst_pair = -1, worst_wall = -1;
@@ -235,8 +237,13 @@ void Simulation::check_stability() {
         if (fraction > worst) worst = fraction, worst_pair = static_cast<std::int64_t>(k);
       }
   }
-  for (std::size_t k = 0; guard_.wall_forces && k < wall_contacts_.size(); ++k) {
-    const double gap = wall_contacts_.gap[k];
+  const std::size_t n_walls = guard_.wall_forces ? wall_contacts_.size() : 0;
+  double min_wall_gap = kInf;
+  const double* wall_gap = wall_contacts_.gap.data();
+#pragma omp simd reduction(min : min_wall_gap)
+  for (std::size_t k = 0; k < n_walls; ++k) min_wall_gap = std::min(min_wall_gap, wall_gap[k]);
+  for (std::size_t k = 0; min_wall_gap < threshold && k < n_walls; ++k) {
+    const double gap = wall_gap[k];
     if (!(gap < threshold)) continue;
     const double fraction = -gap / r[wall_contacts_.particle[k]];
     if (fraction > worst) worst = fraction, worst_wall = static_cast<std::int64_t>(k), worst_pair = -1;
@@ -326,8 +333,48 @@ void Simulation::check_stability() {
 
 void Simulation::check_lost(const std::vector<std::int32_t>& keep, std::size_t n) {
   if (!guard_.armed) return;
+  // A non-finite position is "outside" too: not lost, but a failure (between
+  // checks, with check_every > 1, it would otherwise vanish unseen).
+  for (std::size_t i = 0, q = 0; i < n; ++i) {
+    if (q < keep.size() && static_cast<std::size_t>(keep[q]) == i) {
+      ++q;
+      continue;
+    }
+    if (!finite(store_.position[i])) {
+      check_non_finite(step_ + 1);
+      break;
+    }
+  }
   const std::size_t lost = n - keep.size();
   const double limit = settings_.guard.max_lost_fraction;
+  // In a scene without energy input no particle can carry more kinetic
+  // energy than the whole scene ever had: one that leaves with more was
+  // thrown out by a blown-up force within a step, before the end-of-step
+  // energy check could see it (an explicit damper far past its limit).
+  if (guard_.energy_active && lost > 0 && guard_.kinetic_energy_max > 0.0) {
+    const double allowed = (1.0 + settings_.guard.energy_growth_tolerance) * guard_.kinetic_energy_max;
+    std::size_t q = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+      if (q < keep.size() && static_cast<std::size_t>(keep[q]) == i) {
+        ++q;
+        continue;
+      }
+      const double ke = 0.5 * store_.mass[i] * norm2(store_.velocity[i]) +
+                        0.5 * store_.inertia[i] * norm2(store_.angular_velocity[i]);
+      if (!(ke > allowed)) continue;  // NaN trips too
+      StabilityFailure f;
+      f.check = "energy_growth";
+      f.step = step_ + 1;  // the step in progress: the particle has drifted out
+      f.indices = {i};
+      f.what = fmt::format(
+          "particle {} left the domain at {} m with kinetic energy {:.4g} J, {:.4g} times the scene's running "
+          "maximum {:.4g} J (allowed {:.3g}) in a scene without energy input; it is kept in the failing state",
+          store_.id[i], vec(store_.position[i]), ke, ke / guard_.kinetic_energy_max, guard_.kinetic_energy_max,
+          1.0 + settings_.guard.energy_growth_tolerance);
+      stability_trip(std::move(f));
+      return;
+    }
+  }
   // A few particles leaving together is common in a small scene (a binary
   // impact's pair, flying apart); the other checks catch those blow-ups.
   if (lost < kMinLostToTrip || static_cast<double>(lost) <= limit * static_cast<double>(n)) return;

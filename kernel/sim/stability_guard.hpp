@@ -2,8 +2,13 @@
 #pragma once
 // The run-time stability guard (docs/stability.md, config /run/stability_guard).
 // At the end of every check_every-th step the kernel checks
-//   non_finite     position, velocity, angular velocity, force, torque: one
-//                  reduction over the arrays, a scan only when it is not finite
+//   non_finite     position, velocity, angular velocity: the second half kick
+//                  of the step sums the velocities as it updates them
+//                  (half_kick), so a non-finite force or torque is caught in
+//                  the step that made it; where sources or processes may edit
+//                  the state between steps, the drift sums the positions too,
+//                  before the neighbour search. The particles are scanned
+//                  (force and torque too) only when a sum is not finite.
 //   overlap        a pair overlap beyond max_overlap_fraction x the smaller
 //                  radius, a wall overlap beyond it x the radius (the batches)
 //   energy_growth  kinetic energy above its running maximum x (1 + tolerance),
@@ -74,13 +79,13 @@ std::string stability_message(const StabilityFailure& f);
 // x rounded down to 2 significant digits (1.57e-6 -> 1.5e-6); never above x.
 double round_down_2_digits(double x);
 
-// One pass over the particles (threads as the kicks use them).
+// The sums the energy and overlap checks need, in one pass over the
+// particles (threads as the kicks use them); nothing when neither is asked.
 struct ParticleScan {
-  bool finite = true;           // every position, velocity, angular velocity, force and torque
-  double kinetic_energy = 0.0;  // translational plus rotational (only when asked)
-  double min_radius = 0.0;
+  double kinetic_energy = 0.0;  // translational plus rotational (energy)
+  double min_radius = 0.0;      // (radius)
 };
-ParticleScan scan_particles(const ParticleStore& store, bool energy, int threads);
+ParticleScan scan_particles(const ParticleStore& store, bool energy, bool radius, int threads);
 
 // The first particle with a non-finite core value and the fields that are
 // ("velocity, force"), or false if there is none.
@@ -94,6 +99,8 @@ struct GuardState {
   double kinetic_energy_max = 0.0;                // running maximum at the checks
   bool energy_baseline_pending = false;           // the first step takes it (the state may be edited before)
   bool pair_forces = false, wall_forces = false;  // a plugin of that role: overlaps matter
+  double min_radius = 0.0;                        // of the particles, at the last scan that took it
+  std::uint64_t min_radius_next_id = 0;           // the store's next id then (0: never taken)
   // Collected while plugins declare: why the scene may put energy in.
   std::vector<std::string> energy_inputs;
 };

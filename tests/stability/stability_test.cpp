@@ -219,6 +219,19 @@ TEST(StabilityGuard, NanForceTripsAndNamesThePlugin) {
   const std::string message = error->what();
   EXPECT_NE(message.find("test.bad_force"), std::string::npos) << message;
   EXPECT_NE(message.find("velocity, force"), std::string::npos) << message;
+
+  // Checked one step in four, it trips at the next checked step.
+  const auto dir2 = granula::test::scratch_dir("nan_every_4");
+  doc["run"] = {{"stability_guard", {{"check_every", 4}}}};
+  impact_scene(dir2, 0.73, v, contact_time(v) / 100.0);
+  auto sparse = granula::kernel::build_scene(granula::kernel::load_config_json(doc, "<test>", dir2, {}, registry),
+                                             registry, options);
+  const auto late = run(*sparse);
+  ASSERT_TRUE(late.has_value());
+  EXPECT_EQ(late->failure().check, "non_finite");
+  EXPECT_EQ(late->failure().step % 4, 0u);
+  EXPECT_GE(late->failure().step, f.step);
+  EXPECT_LT(late->failure().step, f.step + 4);
 }
 
 TEST(StabilityGuard, ParticlesLostAtOnceTrip) {
