@@ -272,3 +272,24 @@ TEST(StabilityGuard, ParticlesLostAtOnceTrip) {
   EXPECT_FALSE(none.has_value()) << none->what();
   EXPECT_EQ(one->particles_lost(), 1u);
 }
+
+TEST(StabilityGuard, ParticleLeavingWithMoreEnergyThanTheSceneHadTrips) {
+  // A blown-up force can throw a particle out of the domain within one step,
+  // so that the removal takes it before an end-of-step check sees its energy:
+  // the removal compares it with the scene's running maximum. Here gravity
+  // (energy check forced on, end-of-step checks made rare) accelerates a
+  // pellet from 0.1 m/s out through the domain's floor with 100 times the
+  // scene's initial kinetic energy.
+  const auto dir = granula::test::scratch_dir("leaving_energy");
+  granula::test::write_particles_csv(dir / "p.csv", {{{0, 0, -0.095}, {0, 0, -0.1}, {}, kRadius}});
+  json doc = granula::test::pellet_scene(1e-5, 5000);
+  doc["particles"] = json::array({{{"type", "csv"}, {"file", "p.csv"}, {"species", "p"}}});
+  doc["pipeline"] = json::array({{{"plugin", "body.gravity"}}, contact_law(0.73)});
+  doc["run"] = {{"stability_guard", {{"energy_check", "on"}, {"check_every", 1000000}}}};
+  auto sim = granula::test::build(doc, dir);
+  const auto error = run(*sim);
+  ASSERT_TRUE(error.has_value());
+  EXPECT_EQ(error->failure().check, "energy_growth");
+  EXPECT_NE(std::string(error->what()).find("left the domain"), std::string::npos) << error->what();
+  EXPECT_EQ(sim->store().size(), 1u) << "kept in the failing state";
+}
