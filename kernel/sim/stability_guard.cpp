@@ -81,7 +81,9 @@ ParticleScan scan_particles(const ParticleStore& s, bool energy, bool radius, in
     char pad[64 - 2 * sizeof(double)];  // one cache line per thread
   };
   std::array<Partial, 64> part{};  // no allocation in the step
-  const int team = std::min(kick_team(threads, n), static_cast<int>(part.size()));
+  // A sum or minimum costs a fraction of a kick per particle: a thread is
+  // worth its fork (and, on a loaded machine, its barrier) only in bulk.
+  const int team = std::min(team_size(threads, n, 32 * kMinItemsPerThread), static_cast<int>(part.size()));
   const Vec3* v = s.velocity.data();
   const Vec3* w = s.angular_velocity.data();
   const double* m = s.mass.data();
