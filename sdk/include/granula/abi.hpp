@@ -15,12 +15,13 @@
 #define GRANULA_VERSION_STRING "0.1.0"
 
 // Bump on any change to a type that crosses the plugin boundary (this file,
-// plugin.hpp, views.hpp, span.hpp, vec3.hpp, log.hpp).
+// plugin.hpp, views.hpp, span.hpp, vec3.hpp, log.hpp, state.hpp).
 // 2: Declarations::changes_particle_mass, hold_pairs, hold_wall_contacts and
 //    Plugin::held_range.
 // 3: SceneQuery (StepContext::scene), SetupContext::liquid and ::domain,
 //    ObservableSink::add.
-#define GRANULA_ABI_VERSION 3
+// 4: Plugin::state_version, save_state, restore_state (granula/state.hpp).
+#define GRANULA_ABI_VERSION 4
 
 #define GRANULA_PP_CAT_(a, b) a##b
 #define GRANULA_PP_CAT(a, b) GRANULA_PP_CAT_(a, b)

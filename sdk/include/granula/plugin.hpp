@@ -104,6 +104,8 @@ struct LiquidProperties {
 };
 
 class Plugin;
+class StateWriter;  // granula/state.hpp
+class StateReader;
 
 // Read-only facts about the run, available from setup() on.
 class GRANULA_VISIBLE SetupContext {
@@ -256,6 +258,18 @@ class GRANULA_VISIBLE Plugin {
   // Role kRoleWriter.
   virtual void write(const OutputContext& /*out*/) {}
   virtual void finish(const OutputContext& /*out*/) {}
+
+  // Checkpoints (granula/state.hpp, docs/checkpoints.md). A plugin that keeps
+  // state of its own beyond the store's fields and the contact history (a
+  // random generator, droplets in flight, counters, a writer's frame number)
+  // returns a version >= 1 and saves it; on a restart the kernel first sets the
+  // plugin up as for a new run, then calls restore_state with the version the
+  // checkpoint was written with, so a plugin can read older layouts or refuse
+  // them (throw std::runtime_error saying which versions it reads). 0: nothing
+  // to save. save_state is called between steps, after the outputs of a step.
+  virtual int state_version() const { return 0; }
+  virtual void save_state(StateWriter& /*out*/) const {}
+  virtual void restore_state(StateReader& /*in*/, int /*version*/) {}
 };
 
 inline constexpr double kNoLimit = std::numeric_limits<double>::infinity();
