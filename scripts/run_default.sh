@@ -12,7 +12,9 @@ if [ ! -f "$root/build/build.ninja" ]; then
   cmake -S "$root" -B "$root/build" -G Ninja -DCMAKE_BUILD_TYPE=Release
 fi
 cmake --build "$root/build" --target granula_runtime -j "$(nproc)"
-"$root/build/bin/granula" run "$@"
+# --overwrite: the script's own folder is replaced on every call (a run folder
+# holds one run, docs/checkpoints.md).
+"$root/build/bin/granula" run --overwrite "$@"
 out=granula-out
 for ((k = 1; k <= $#; k++)); do
   if [ "${!k}" = "--out" ] || [ "${!k}" = "-o" ]; then

@@ -44,7 +44,8 @@ constexpr const char* kHelp =
     "--plugin-path folders, then GRANULA_PLUGIN_PATH (':'-separated), then\n"
     "<granula's folder>/../lib/granula/plugins.\n"
     "exit codes: 0 ok, 1 config/scene/plugin error, 2 usage error,\n"
-    "  3 run stopped by the stability guard (summary.json says why; docs/stability.md)\n";
+    "  3 run stopped by the stability guard (summary.json says why; docs/stability.md),\n"
+    "  4 run interrupted by SIGINT/SIGTERM (continue it with --restart; docs/checkpoints.md)\n";
 
 int dispatch(int argc, char** argv) {
   if (argc < 2) throw UsageError("no command given");

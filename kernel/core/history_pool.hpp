@@ -19,7 +19,11 @@
 
 namespace granula::kernel {
 
+struct StateAccess;  // checkpoints: sim/simulation_state.cpp saves and restores every member that lasts between steps
+
 class HistoryPool {
+  friend struct StateAccess;
+
  public:
   PairHistoryId add_field(const std::string& name, int width, bool antisymmetric) {
     return store_.add_field(name, width, antisymmetric);

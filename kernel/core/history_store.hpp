@@ -14,7 +14,11 @@
 
 namespace granula::kernel {
 
+struct StateAccess;  // checkpoints: sim/simulation_state.cpp saves and restores every member that lasts between steps
+
 class HistoryStore {
+  friend struct StateAccess;
+
  public:
   struct Field {
     std::string name;

@@ -14,7 +14,11 @@
 
 namespace granula::kernel {
 
+struct StateAccess;  // checkpoints: sim/simulation_state.cpp saves and restores every member that lasts between steps
+
 class ParticleStore {
+  friend struct StateAccess;
+
  public:
   struct ScalarField {
     std::string name;

@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include "io/run_output.hpp"
 
-#include <fstream>
+#include <cstdio>
+#include <cstdlib>
 #include <stdexcept>
 
 #include <fmt/format.h>
@@ -11,60 +12,48 @@
 
 namespace granula::kernel {
 
-void write_file_atomically(const std::filesystem::path& path, const std::string& text) {
-  const std::filesystem::path tmp = path.string() + ".tmp";
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) throw std::runtime_error(fmt::format("cannot write {}", tmp.string()));
-    out << text;
-    if (!out) throw std::runtime_error(fmt::format("failed writing {}", tmp.string()));
-  }
-  std::filesystem::rename(tmp, path);
-}
-
-namespace {
-std::FILE* open_or_throw(const std::filesystem::path& p) {
-  std::FILE* f = std::fopen(p.c_str(), "w");
-  if (!f) throw std::runtime_error(fmt::format("cannot create {}", p.string()));
-  return f;
-}
-}  // namespace
-
-RunOutput::RunOutput(const std::filesystem::path& dir, const nlohmann::json& resolved_config, bool contact_log) : dir_(dir) {
-  std::error_code ec;
-  std::filesystem::create_directories(dir_, ec);
-  if (ec) throw std::runtime_error(fmt::format("cannot create output folder {}: {}", dir_.string(), ec.message()));
+RunOutput::RunOutput(const std::filesystem::path& dir, const nlohmann::json& resolved_config, bool contact_log,
+                     FolderPolicy policy, const ResumePoint* resume)
+    : dir_(dir) {
+  prepare_run_folder(dir_, policy);
   write_file_atomically(dir_ / "resolved_config.json", resolved_config.dump(2) + "\n");
-  timeseries_ = open_or_throw(dir_ / "timeseries.csv");
-  if (contact_log) {
-    contacts_ = open_or_throw(dir_ / "contacts.csv");
-    std::fputs("i,j,partner,t_start,t_end,duration,max_overlap,max_normal_force\n", contacts_);
+  if (resume) {
+    timeseries_ = OutputFile::resume(dir_ / "timeseries.csv", resume->timeseries_bytes);
+    last_row_step_ = resume->last_row_step;
+    if (contact_log) contacts_ = OutputFile::resume(dir_ / "contacts.csv", resume->contacts_bytes);
+    return;
   }
-}
-
-RunOutput::~RunOutput() {
-  if (timeseries_) std::fclose(timeseries_);
-  if (contacts_) std::fclose(contacts_);
+  timeseries_ = OutputFile::create(dir_ / "timeseries.csv");
+  if (contact_log) {
+    contacts_ = OutputFile::create(dir_ / "contacts.csv");
+    contacts_.append("i,j,partner,t_start,t_end,duration,max_overlap,max_normal_force\n");
+    contacts_.flush();
+  }
 }
 
 void RunOutput::write_timeseries_header(const std::vector<std::string>& names) {
-  std::fputs("step,time", timeseries_);
-  for (const auto& n : names) fmt::print(timeseries_, ",{}", n);
-  std::fputc('\n', timeseries_);
+  std::string line = "step,time";
+  for (const auto& n : names) line += "," + n;
+  line += '\n';
+  timeseries_.append(line);
 }
 
 void RunOutput::write_timeseries_row(std::uint64_t step, double time, const std::vector<double>& values) {
   last_row_step_ = static_cast<std::int64_t>(step);
-  fmt::print(timeseries_, "{},{:.17g}", step, time);
-  for (double v : values) fmt::print(timeseries_, ",{:.17g}", v);
-  std::fputc('\n', timeseries_);
+  std::string line = fmt::format("{},{:.17g}", step, time);
+  for (double v : values) fmt::format_to(std::back_inserter(line), ",{:.17g}", v);
+  line += '\n';
+  timeseries_.append(line);
 }
 
 void RunOutput::write_contacts(const std::vector<EndedContact>& contacts) {
-  if (!contacts_) return;
+  if (!contacts_.is_open()) return;
+  std::string text;
   for (const auto& c : contacts)
-    fmt::print(contacts_, "{},{},{},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g}\n", c.i, c.j, c.wall ? "wall" : "particle",
-               c.t_start, c.t_end, c.t_end - c.t_start, c.max_overlap, c.max_normal_force);
+    fmt::format_to(std::back_inserter(text), "{},{},{},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g}\n", c.i, c.j,
+                   c.wall ? "wall" : "particle", c.t_start, c.t_end, c.t_end - c.t_start, c.max_overlap,
+                   c.max_normal_force);
+  contacts_.append(text);
 }
 
 void RunOutput::write_particles_final(Simulation& sim) { write_particles(sim, "particles_final.csv"); }
@@ -73,11 +62,25 @@ void RunOutput::write_particles_failed(Simulation& sim) { write_particles(sim, "
 
 void RunOutput::write_particles(Simulation& sim, const char* name) {
   const std::filesystem::path path = dir_ / name;
-  const std::filesystem::path tmp = path.string() + ".tmp";
-  std::FILE* f = open_or_throw(tmp);
-  sim.with_output_context(0, true, [&](const OutputContext& ctx) { write_particle_csv(f, ctx); });
-  std::fclose(f);
-  std::filesystem::rename(tmp, path);
+  // Formatted into memory first (the SDK's writer takes a FILE*), then written
+  // with the checked atomic write.
+  char* buffer = nullptr;
+  std::size_t size = 0;
+  std::FILE* f = ::open_memstream(&buffer, &size);
+  if (!f) throw WriteError(fmt::format("cannot write {}: out of memory", path.string()));
+  std::string text;
+  try {
+    sim.with_output_context(0, true, [&](const OutputContext& ctx) { write_particle_csv(f, ctx); });
+    std::fclose(f);
+    f = nullptr;
+    text.assign(buffer, size);
+  } catch (...) {
+    if (f) std::fclose(f);
+    std::free(buffer);
+    throw;
+  }
+  std::free(buffer);
+  write_file_atomically(path, text);
 }
 
 void RunOutput::set_failure(const std::string& message, const nlohmann::json& failure, std::uint64_t steps, double time) {
@@ -108,8 +111,17 @@ nlohmann::json failure_record(const StabilityFailure& f) {
 }
 
 void RunOutput::flush() {
-  if (timeseries_) std::fflush(timeseries_);
-  if (contacts_) std::fflush(contacts_);
+  timeseries_.flush();
+  contacts_.flush();
+}
+
+ResumePoint RunOutput::resume_point() const {
+  return {timeseries_.size(), contacts_.is_open() ? contacts_.size() : 0, last_row_step_};
+}
+
+void RunOutput::close() {
+  timeseries_.close();
+  contacts_.close();
 }
 
 }  // namespace granula::kernel

@@ -17,7 +17,11 @@
 
 namespace granula::kernel {
 
+struct StateAccess;  // checkpoints: sim/simulation_state.cpp saves and restores every member that lasts between steps
+
 class NeighborList {
+  friend struct StateAccess;
+
  public:
   // The grid covers [lo, hi]; particles outside are clamped into edge cells
   // (the kernel removes particles that leave the domain). inner_skin: the

@@ -37,7 +37,11 @@ inline bool is_accounting_sample(std::uint64_t step, std::uint64_t every) {
 // Time means of the observables over the output rows of a run. Only rows where
 // a value is non-zero count towards that value's mean: a bridge's Stokes number
 // means something while bridges exist, not averaged with the dry start.
+struct StateAccess;  // checkpoints: sim/simulation_state.cpp
+
 class ObservableMeans {
+  friend struct StateAccess;
+
  public:
   void add(const std::vector<double>& values);
   // Mean of observable k over its non-zero rows (0 if it never was non-zero).

@@ -29,6 +29,8 @@
 
 namespace granula::kernel {
 
+struct CheckpointData;
+
 struct SimulationSettings {
   double dt = 1e-6;
   StabilityGuardSettings guard;  // /run/stability_guard
@@ -135,6 +137,13 @@ class Simulation {
   }
   // Whether the guard checks kinetic energy, and if not why (after initialize()).
   const GuardState& stability_guard() const { return guard_; }
+
+  // Checkpoints (simulation_state.cpp, docs/checkpoints.md), between steps:
+  // the kernel's state as the section "kernel", each plugin's own as
+  // "plugin:<instance>". restore_state() follows initialize() on a scene built
+  // from the same config and throws std::runtime_error naming what differs.
+  void save_state(CheckpointData& out) const;
+  void restore_state(const CheckpointData& in);
 
  private:
   class Declarer;

@@ -87,7 +87,11 @@ struct CandidateStats {
   std::size_t entries = 0;          // candidate entries after the last build
 };
 
+struct StateAccess;  // checkpoints: sim/simulation_state.cpp saves and restores every member that lasts between steps
+
 class WallSet {
+  friend struct StateAccess;
+
  public:
   WallSet();
   ~WallSet();

@@ -163,6 +163,14 @@ class BodyDrag final : public granula::Plugin {
     }
   }
 
+  // Checkpoints: the last mean (an observable), the count behind the warning.
+  int state_version() const override { return 1; }
+  void save_state(granula::StateWriter& out) const override { out.write(last_mean_), out.write(fast_), out.write(warned_); }
+  void restore_state(granula::StateReader& in, int version) override {
+    if (version != 1) throw std::runtime_error("state version " + std::to_string(version) + ", this build reads 1");
+    last_mean_ = in.read<double>(), fast_ = in.read<std::uint64_t>(), warned_ = in.read<bool>();
+  }
+
  private:
   struct Partial {
     double drag = 0.0;       // sum of |F_D| (N)

@@ -79,6 +79,8 @@ class RzGasField {
 
   // Samples outside the grid since construction.
   std::uint64_t clamped() const { return clamped_.load(std::memory_order_relaxed); }
+  // A restart continues the count (the gas plugins' restore_state).
+  void set_clamped(std::uint64_t n) { clamped_.store(n, std::memory_order_relaxed); }
   const RzGrid& grid() const { return grid_; }
   const AxisFrame& frame() const { return frame_; }
   double density() const { return density_; }

@@ -70,6 +70,14 @@ class GasOpenFoam final : public granula::Plugin {
     sink.set(clamped_id_, static_cast<double>(field_->clamped()));
   }
 
+  // Checkpoints: the count of samples clamped to the grid (an observable).
+  int state_version() const override { return 1; }
+  void save_state(granula::StateWriter& out) const override { out.write(field_->clamped()); }
+  void restore_state(granula::StateReader& in, int version) override {
+    if (version != 1) throw std::runtime_error("state version " + std::to_string(version) + ", this build reads 1");
+    field_->set_clamped(in.read<std::uint64_t>());
+  }
+
  private:
   // The cached grid if its case_hash is the case's; otherwise the script's.
   RzGrid cached_or_computed() {

@@ -165,6 +165,23 @@ class LiquidBridges final : public Plugin {
     sink.set(obs_ruptured_, static_cast<double>(ruptured_));
   }
 
+  // Checkpoints: the ranges the next step's lists are sized by, the bridge
+  // count and volume the next step compares with, and the balance counters.
+  int state_version() const override { return 1; }
+  void save_state(StateWriter& out) const override {
+    out.write(initial_total_), out.write(range_), out.write(held_range_);
+    out.write<std::uint64_t>(bridges_), out.write<std::uint64_t>(formed_), out.write<std::uint64_t>(ruptured_);
+    out.write(bridge_volume_), out.write(lost_), out.write(warned_lost_);
+  }
+  void restore_state(StateReader& in, int version) override {
+    if (version != 1) throw std::runtime_error("state version " + std::to_string(version) + ", this build reads 1");
+    initial_total_ = in.read<double>(), range_ = in.read<double>(), held_range_ = in.read<double>();
+    bridges_ = static_cast<std::size_t>(in.read<std::uint64_t>());
+    formed_ = static_cast<std::size_t>(in.read<std::uint64_t>());
+    ruptured_ = static_cast<std::size_t>(in.read<std::uint64_t>());
+    bridge_volume_ = in.read<double>(), lost_ = in.read<double>(), warned_lost_ = in.read<bool>();
+  }
+
  private:
   // The range for the next step: pairs that could form a bridge (gap below the
   // largest possible sum of two films). Returns whether any liquid exists.

@@ -38,6 +38,14 @@ class HomogeneousWetting final : public Plugin {
     sink.add(liquid_.in_flight, pending_);
   }
 
+  // Checkpoints: the liquid released so far and what no particle took yet.
+  int state_version() const override { return 1; }
+  void save_state(StateWriter& out) const override { out.write(released_), out.write(pending_); }
+  void restore_state(StateReader& in, int version) override {
+    if (version != 1) throw std::runtime_error("state version " + std::to_string(version) + ", this build reads 1");
+    released_ = in.read<double>(), pending_ = in.read<double>();
+  }
+
  private:
   spray::SprayRate rate_;
   spray::SprayLiquid liquid_;

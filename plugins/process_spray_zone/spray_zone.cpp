@@ -86,6 +86,18 @@ class SprayZone final : public Plugin {
     sink.add(obs_inside_, static_cast<double>(n_inside_));
   }
 
+  // Checkpoints: the liquid released so far, what no particle took yet, and
+  // the particle count inside at the last step (an observable).
+  int state_version() const override { return 1; }
+  void save_state(StateWriter& out) const override {
+    out.write(released_), out.write(pending_), out.write<std::uint64_t>(n_inside_);
+  }
+  void restore_state(StateReader& in, int version) override {
+    if (version != 1) throw std::runtime_error("state version " + std::to_string(version) + ", this build reads 1");
+    released_ = in.read<double>(), pending_ = in.read<double>();
+    n_inside_ = static_cast<std::size_t>(in.read<std::uint64_t>());
+  }
+
  private:
   spray::SprayRate rate_;
   bool is_cone_ = true;

@@ -17,6 +17,7 @@
 #include <nlohmann/json.hpp>
 
 #include "granula/plugin.hpp"
+#include "granula/state.hpp"
 
 #include "writer_vtk/atomic_file.hpp"
 #include "writer_vtk/output_path.hpp"
@@ -121,6 +122,14 @@ class WindowedSampling {
   }
 
   std::uint64_t samples() const { return samples_; }
+  // Checkpoints (the sensors' save_state / restore_state); the window is config.
+  void save(StateWriter& out) const {
+    out.write(closed_), out.write(samples_), out.write(last_step_), out.write(first_time_), out.write(last_time_);
+  }
+  void restore(StateReader& in) {
+    closed_ = in.read<bool>(), samples_ = in.read<std::uint64_t>(), last_step_ = in.read<std::uint64_t>();
+    first_time_ = in.read<double>(), last_time_ = in.read<double>();
+  }
   // "output_times=N window=[a, b] s sampled=[first, last] s" for a '#' line.
   std::string summary() const {
     std::string s = fmt::format("output_times={} window={} s", samples_, window_.text());

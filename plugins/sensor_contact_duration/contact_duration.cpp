@@ -21,6 +21,7 @@
 #include <limits>
 #include <stdexcept>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 #include <fmt/format.h>
@@ -61,6 +62,10 @@ class ContactDurationSensor final : public Plugin {
   }
 
   void declare(Declarations& d) override {
+    // The rows gather in <file>.part while the run goes on; finish() writes
+    // the file whole (with its header) under a temporary name.
+    writer::declare_atomic_output(d, "", file_, "file");
+    d.output_file((file_ + ".part").c_str(), "file");
     // One record field per instance (two instances: two windows).
     record_ = d.pair_history(("contact_duration" + suffix_).c_str(), ContactRecordLayout::kWidth,
                              /*antisymmetric=*/false);
@@ -172,7 +177,61 @@ class ContactDurationSensor final : public Plugin {
               ended_ ? interaction_sum_ / static_cast<double>(ended_) : 0.0, path.string());
   }
 
+  // Checkpoints: the followed pairs' reach (it sizes the lists), the counts
+  // and sums, the rows not yet in <file>.part and the .part's length.
+  int state_version() const override { return 1; }
+  void save_state(StateWriter& out) const override {
+    static_assert(std::is_trivially_copyable_v<Row>);
+    out.write(held_range_), out.write<std::uint64_t>(following_), out.write(lost_), out.write(warned_lost_);
+    out.write(ended_), out.write(wet_), out.write(solid_sum_), out.write(interaction_sum_), out.write(impact_sum_);
+    out.write_vector(rows_);
+    out.write<std::int64_t>(part_ ? std::ftell(part_) : (resume_part_ >= 0 ? resume_part_ : -1));
+  }
+  void restore_state(StateReader& in, int version) override {
+    if (version != 1) throw std::runtime_error("state version " + std::to_string(version) + ", this build reads 1");
+    held_range_ = in.read<double>(), following_ = static_cast<std::size_t>(in.read<std::uint64_t>());
+    lost_ = in.read<std::uint64_t>(), warned_lost_ = in.read<bool>();
+    ended_ = in.read<std::uint64_t>(), wet_ = in.read<std::uint64_t>();
+    solid_sum_ = in.read<double>(), interaction_sum_ = in.read<double>(), impact_sum_ = in.read<double>();
+    in.read_vector(rows_);
+    resume_part_ = in.read<std::int64_t>();
+  }
+
  private:
+  // A restart whose checkpoint had rows in <file>.part: the .part cut to that
+  // length, or rebuilt from <file> if the interrupted run's finish() merged it
+  // there (everything after its two header lines).
+  void reopen_part(const std::filesystem::path& part, const std::filesystem::path& root) {
+    std::error_code ec;
+    const auto need = static_cast<std::uintmax_t>(resume_part_);
+    if (!std::filesystem::exists(part, ec)) {
+      const std::filesystem::path merged = root / file_;
+      std::FILE* in = std::fopen(merged.c_str(), "rb");
+      if (!in) throw std::runtime_error(fmt::format("cannot continue {}: neither it nor {} exists", part.string(), merged.string()));
+      std::string text;
+      std::vector<char> buffer(std::size_t{1} << 16);
+      std::size_t got = 0;
+      while ((got = std::fread(buffer.data(), 1, buffer.size(), in)) > 0) text.append(buffer.data(), got);
+      std::fclose(in);
+      std::size_t body = 0;
+      for (int line = 0; line < 2 && body != std::string::npos; ++line) {
+        body = text.find('\n', body);
+        if (body != std::string::npos) ++body;
+      }
+      if (body == std::string::npos) body = text.size();
+      std::FILE* out = std::fopen(part.c_str(), "wb");
+      if (!out || std::fwrite(text.data() + body, 1, text.size() - body, out) != text.size() - body || std::fclose(out) != 0)
+        throw std::runtime_error(fmt::format("cannot write {}", part.string()));
+    }
+    if (std::filesystem::file_size(part, ec) < need || ec)
+      throw std::runtime_error(fmt::format("cannot continue {}: shorter than the {} bytes it had at the checkpoint",
+                                           part.string(), need));
+    std::filesystem::resize_file(part, need);
+    part_ = std::fopen(part.c_str(), "ab");
+    if (!part_) throw std::runtime_error(fmt::format("cannot open {} for appending", part.string()));
+    resume_part_ = -1;
+  }
+
   void add(const Row& row) {
     if (!window_.contains(row.e.t_start)) return;
     ++ended_;
@@ -192,6 +251,7 @@ class ContactDurationSensor final : public Plugin {
   // Appends the rows kept so far to <file>.part.
   void flush(const std::filesystem::path& root) {
     if (rows_.empty()) return;
+    if (!part_ && resume_part_ >= 0) reopen_part(part_path(root), root);
     if (!part_) {
       const std::filesystem::path part = part_path(root);
       if (part.has_parent_path()) std::filesystem::create_directories(part.parent_path());
@@ -231,6 +291,7 @@ class ContactDurationSensor final : public Plugin {
   std::vector<Row> rows_;  // ended, not yet in the .part file
   std::filesystem::path output_dir_;
   std::FILE* part_ = nullptr;
+  std::int64_t resume_part_ = -1;  // a restart: the .part's length at the checkpoint, until it is reopened
   std::string text_;
 };
 

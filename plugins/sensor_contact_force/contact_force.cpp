@@ -55,6 +55,14 @@ class ContactForceSensor final : public Plugin {
     sink.set(obs_count_, static_cast<double>(last_.in_contact));
   }
 
+  // Checkpoints: the last sample, which output times between samples report.
+  int state_version() const override { return 1; }
+  void save_state(StateWriter& out) const override { out.write(last_); }
+  void restore_state(StateReader& in, int version) override {
+    if (version != 1) throw std::runtime_error("state version " + std::to_string(version) + ", this build reads 1");
+    last_ = in.read<sensor::ContactForceSample>();
+  }
+
  private:
   std::string suffix_;  // of the observables (sensor_output.hpp)
   std::int64_t every_ = 100;

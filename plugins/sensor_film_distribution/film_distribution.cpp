@@ -46,6 +46,7 @@ class FilmDistributionSensor final : public Plugin {
   }
 
   void declare(Declarations& d) override {
+    writer::declare_atomic_output(d, "", file_, "file");  // written whole (sensor::write_atomically)
     liquid_ = d.particle_scalar(liquid::kLiquidVolumeField, FieldUse::kRequire, 0.0, "m^3");
   }
 
@@ -70,6 +71,24 @@ class FilmDistributionSensor final : public Plugin {
       ++next_;
     }
     write_file(out);
+  }
+
+  // Checkpoints: which requested times are sampled, and their samples.
+  int state_version() const override { return 1; }
+  void save_state(StateWriter& out) const override {
+    out.write<std::uint64_t>(next_), out.write(written_);
+    out.write<std::uint64_t>(samples_.size());
+    for (const Sample& s : samples_) out.write(s.requested), out.write(s.time), out.write_vector(s.h0);
+  }
+  void restore_state(StateReader& in, int version) override {
+    if (version != 1) throw std::runtime_error("state version " + std::to_string(version) + ", this build reads 1");
+    next_ = static_cast<std::size_t>(in.read<std::uint64_t>()), written_ = in.read<bool>();
+    const auto n = in.read<std::uint64_t>();
+    if (next_ > times_.size() || n > times_.size())
+      throw std::runtime_error(fmt::format("{} samples and {} requested times sampled, this config requests {}", n,
+                                           next_, times_.size()));
+    samples_.assign(static_cast<std::size_t>(n), Sample{});
+    for (Sample& s : samples_) s.requested = in.read<double>(), s.time = in.read<double>(), in.read_vector(s.h0);
   }
 
  private:

@@ -59,6 +59,9 @@ class SolidFractionRzSensor final : public Plugin {
     volume_.assign(grid_.cells(), 0.0);
   }
 
+  // The file, written whole under a temporary name (sensor::write_atomically).
+  void declare(Declarations& d) override { writer::declare_atomic_output(d, "", file_, "file"); }
+
   void setup(const SetupContext& ctx) override { sampling_.set_slack(0.5 * ctx.dt()); }
 
   void write(const OutputContext& out) override {
@@ -77,6 +80,24 @@ class SolidFractionRzSensor final : public Plugin {
 
   void finish(const OutputContext& out) override {
     if (sampling_.on_finish()) write_file(out);
+  }
+
+  // Checkpoints: the sampling window's progress and the volumes summed so far.
+  int state_version() const override { return 1; }
+  void save_state(StateWriter& out) const override {
+    sampling_.save(out);
+    out.write_vector(volume_);
+    out.write(outside_);
+  }
+  void restore_state(StateReader& in, int version) override {
+    if (version != 1) throw std::runtime_error("state version " + std::to_string(version) + ", this build reads 1");
+    sampling_.restore(in);
+    std::vector<double> volume = in.read_vector<double>();
+    if (volume.size() != volume_.size())
+      throw std::runtime_error("the checkpoint's grid has " + std::to_string(volume.size()) + " cells, this one " +
+                               std::to_string(volume_.size()));
+    volume_ = std::move(volume);
+    outside_ = in.read<double>();
   }
 
  private:

@@ -54,6 +54,16 @@ class Histogram {
   std::uint64_t underflow() const { return counts_.front(); }
   std::uint64_t overflow() const { return counts_.back(); }
   std::uint64_t total() const { return total_; }
+  // Checkpoints: the counts (the edges are config).
+  void save(granula::StateWriter& out) const { out.write_vector(counts_), out.write(total_); }
+  void restore(granula::StateReader& in) {
+    std::vector<std::uint64_t> counts = in.read_vector<std::uint64_t>();
+    if (counts.size() != counts_.size())
+      throw std::runtime_error("the checkpoint's histogram has " + std::to_string(counts.size()) + " counts, this one " +
+                               std::to_string(counts_.size()));
+    counts_ = std::move(counts);
+    total_ = in.read<std::uint64_t>();
+  }
 
  private:
   std::vector<double> edges_;

@@ -53,6 +53,9 @@ class SpeedHistogramSensor final : public Plugin {
     histogram_ = sensor::Histogram(std::move(edges));
   }
 
+  // The file, written whole under a temporary name (sensor::write_atomically).
+  void declare(Declarations& d) override { writer::declare_atomic_output(d, "", file_, "file"); }
+
   void setup(const SetupContext& ctx) override { sampling_.set_slack(0.5 * ctx.dt()); }
 
   void write(const OutputContext& out) override {
@@ -70,6 +73,15 @@ class SpeedHistogramSensor final : public Plugin {
 
   void finish(const OutputContext& out) override {
     if (sampling_.on_finish()) write_file(out);
+  }
+
+  // Checkpoints: the sampling window's progress and the counts so far.
+  int state_version() const override { return 1; }
+  void save_state(StateWriter& out) const override { sampling_.save(out), histogram_.save(out); }
+  void restore_state(StateReader& in, int version) override {
+    if (version != 1) throw std::runtime_error("state version " + std::to_string(version) + ", this build reads 1");
+    sampling_.restore(in);
+    histogram_.restore(in);
   }
 
  private:

@@ -128,6 +128,24 @@ class DropletNozzle final : public Plugin {
     sink.add(obs_droplets_lost_, static_cast<double>(lost_));
   }
 
+  // Checkpoints: the droplets in flight and the counters. The emission
+  // directions are a function of (seed, droplet number), so emitted_ is the
+  // whole random state.
+  int state_version() const override { return 1; }
+  void save_state(StateWriter& out) const override {
+    out.write_vector(store_.x);
+    out.write_vector(store_.v);
+    out.write(emitted_), out.write(hits_particles_), out.write(hits_walls_), out.write(lost_);
+  }
+  void restore_state(StateReader& in, int version) override {
+    if (version != 1) throw std::runtime_error("state version " + std::to_string(version) + ", this build reads 1");
+    in.read_vector(store_.x);
+    in.read_vector(store_.v);
+    if (store_.x.size() != store_.v.size()) throw std::runtime_error("droplet positions and velocities differ in count");
+    emitted_ = in.read<std::uint64_t>(), hits_particles_ = in.read<std::uint64_t>();
+    hits_walls_ = in.read<std::uint64_t>(), lost_ = in.read<std::uint64_t>();
+  }
+
  private:
   // 1. Droplets already in flight move from the previous step's end to this one's.
   void advance(const StepContext& ctx) {

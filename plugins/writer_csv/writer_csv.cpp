@@ -50,6 +50,16 @@ class WriterCsv final : public granula::Plugin {
 
   ~WriterCsv() override { close(); }
 
+  // The files this instance writes, so the kernel can refuse a name that
+  // another writer or the kernel itself writes too.
+  void declare(granula::Declarations& d) override {
+    if (observables_mode_) {
+      d.output_file(file_name_.c_str(), "file");  // one file, appended row by row
+    } else {
+      granula::writer::declare_atomic_output(d, subdirectory_, "particles_*.csv", "subdirectory");
+    }
+  }
+
   void write(const granula::OutputContext& out) override {
     const std::int32_t frame = schedule_.on_write(out);
     if (frame != granula::writer::FrameSchedule::kSkip) write_frame(out, frame);
@@ -60,6 +70,21 @@ class WriterCsv final : public granula::Plugin {
     const std::int32_t frame = schedule_.on_finish(out);
     if (frame != granula::writer::FrameSchedule::kSkip) write_frame(out, frame);
     close();
+  }
+
+  // Checkpoints: the schedule and, in observables mode, the series' length,
+  // so a continued run cuts the file there and appends (no gap, no duplicate).
+  int state_version() const override { return 1; }
+  void save_state(granula::StateWriter& out) const override {
+    schedule_.save(out);
+    out.write(created_);
+    out.write<std::int64_t>(series_ ? std::ftell(series_) : -1);
+  }
+  void restore_state(granula::StateReader& in, int version) override {
+    if (version != 1) throw std::runtime_error(fmt::format("state version {}, this build reads 1", version));
+    schedule_.restore(in);
+    created_ = in.read<bool>();
+    resume_at_ = in.read<std::int64_t>();
   }
 
  private:
@@ -107,6 +132,19 @@ class WriterCsv final : public granula::Plugin {
     n_observables_ = out.n_observables;
     path_ = root / file_name_;
     if (path_.has_parent_path()) std::filesystem::create_directories(path_.parent_path());
+    if (resume_at_ >= 0) {
+      // A restart: the series so far stays, cut where the checkpoint was taken.
+      std::error_code ec;
+      const auto size = std::filesystem::file_size(path_, ec);
+      if (ec || size < static_cast<std::uintmax_t>(resume_at_))
+        throw std::runtime_error(fmt::format("cannot continue {}: it is shorter than the {} bytes it had at the checkpoint",
+                                             path_.string(), resume_at_));
+      std::filesystem::resize_file(path_, static_cast<std::uintmax_t>(resume_at_));
+      series_ = std::fopen(path_.c_str(), "ab");
+      if (!series_) throw std::runtime_error(fmt::format("cannot open {} for appending", path_.string()));
+      resume_at_ = -1;
+      return;
+    }
     series_ = std::fopen(path_.c_str(), "wb");
     if (!series_) throw std::runtime_error(fmt::format("cannot open {} for writing", path_.string()));
     log_.info("writing observables ({} columns) to {}", wanted.size(), path_.string());
@@ -152,6 +190,7 @@ class WriterCsv final : public granula::Plugin {
   // Observables mode.
   std::filesystem::path path_;
   std::FILE* series_ = nullptr;
+  std::int64_t resume_at_ = -1;  // a restart: the series' length at the checkpoint, until it is reopened
   std::vector<std::int32_t> indices_;
   std::int32_t n_observables_ = 0;
   std::string row_;

@@ -11,6 +11,7 @@
 #include <cstdint>
 
 #include "granula/plugin.hpp"
+#include "granula/state.hpp"
 
 namespace granula::writer {
 
@@ -34,6 +35,16 @@ class FrameSchedule {
   std::int32_t on_finish(const OutputContext& out) {
     if (written_ && out.step == written_step_) return kSkip;
     return mark(seen_ && out.step == seen_step_ ? seen_frame_ : out.frame, out.step);
+  }
+
+  // Checkpoints (the writers' save_state / restore_state).
+  void save(StateWriter& out) const {
+    out.write(seen_), out.write(seen_frame_), out.write(seen_step_);
+    out.write(written_), out.write(written_frame_), out.write(written_step_);
+  }
+  void restore(StateReader& in) {
+    seen_ = in.read<bool>(), seen_frame_ = in.read<std::int32_t>(), seen_step_ = in.read<std::uint64_t>();
+    written_ = in.read<bool>(), written_frame_ = in.read<std::int32_t>(), written_step_ = in.read<std::uint64_t>();
   }
 
  private:

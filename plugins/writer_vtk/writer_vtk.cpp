@@ -44,6 +44,19 @@ class WriterVtk final : public granula::Plugin {
     }
   }
 
+  // The files this instance writes (frames and collections, each through a
+  // temporary name), so the kernel can refuse a name another writer or the
+  // kernel itself writes too.
+  void declare(granula::Declarations& d) override {
+    using granula::writer::declare_atomic_output;
+    declare_atomic_output(d, subdirectory_, "particles_*.vtp", "subdirectory");
+    declare_atomic_output(d, subdirectory_, "particles.pvd", "subdirectory");
+    if (walls_) {
+      declare_atomic_output(d, subdirectory_, "walls_*.vtp", "subdirectory");
+      declare_atomic_output(d, subdirectory_, "walls.pvd", "subdirectory");
+    }
+  }
+
   void write(const granula::OutputContext& out) override {
     const std::int32_t frame = schedule_.on_write(out);
     if (frame != granula::writer::FrameSchedule::kSkip) write_frame(out, frame);
@@ -53,6 +66,32 @@ class WriterVtk final : public granula::Plugin {
   void finish(const granula::OutputContext& out) override {
     const std::int32_t frame = schedule_.on_finish(out);
     if (frame != granula::writer::FrameSchedule::kSkip) write_frame(out, frame);
+  }
+
+  // Checkpoints: the schedule and the frames the .pvd collections list, so a
+  // continued run rewrites them with every earlier frame.
+  int state_version() const override { return 1; }
+  void save_state(granula::StateWriter& out) const override {
+    schedule_.save(out);
+    for (const auto* frames : {&particle_frames_, &wall_frames_}) {
+      out.write<std::uint64_t>(frames->size());
+      for (const CollectionEntry& e : *frames) out.write(e.time), out.write_string(e.file);
+    }
+  }
+  void restore_state(granula::StateReader& in, int version) override {
+    if (version != 1) throw std::runtime_error(fmt::format("state version {}, this build reads 1", version));
+    schedule_.restore(in);
+    for (auto* frames : {&particle_frames_, &wall_frames_}) {
+      const auto n = in.read<std::uint64_t>();
+      if (n > in.remaining()) throw std::runtime_error(fmt::format("{} frames in a {}-byte state", n, in.remaining()));
+      frames->clear();
+      for (std::uint64_t k = 0; k < n; ++k) {
+        CollectionEntry e;
+        e.time = in.read<double>();
+        e.file = in.read_string();
+        frames->push_back(std::move(e));
+      }
+    }
   }
 
  private:

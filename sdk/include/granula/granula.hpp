@@ -8,5 +8,6 @@
 #include "granula/params.hpp"
 #include "granula/plugin.hpp"
 #include "granula/span.hpp"
+#include "granula/state.hpp"
 #include "granula/vec3.hpp"
 #include "granula/views.hpp"
