@@ -102,7 +102,16 @@ void OutputFile::flush() {
   // attempt (the failure record) must not write half of it again.
   std::string text;
   text.swap(pending_);
-  write_all(text.data(), text.size());
+  const std::uint64_t before = written_;
+  try {
+    write_all(text.data(), text.size());
+  } catch (const WriteError&) {
+    // A full disk may have taken part of the rows: cut them off again, so
+    // the file still ends after a whole row.
+    if (::ftruncate(fd_, static_cast<off_t>(before)) == 0 && ::lseek(fd_, static_cast<off_t>(before), SEEK_SET) >= 0)
+      written_ = before;
+    throw;
+  }
 }
 
 void OutputFile::sync() {
