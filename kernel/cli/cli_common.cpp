@@ -3,6 +3,8 @@
 
 #include <filesystem>
 #include <iostream>
+#include <stdexcept>
+#include <system_error>
 
 #include <spdlog/sinks/stdout_color_sinks.h>
 
@@ -48,7 +50,16 @@ void add_set_option(po::options_description& options) {
 kernel::PluginRegistry make_registry(const po::variables_map& vars) {
   std::vector<std::filesystem::path> extra;
   if (vars.count("plugin-path")) {
-    for (const auto& d : vars["plugin-path"].as<std::vector<std::string>>()) extra.emplace_back(d);
+    for (const auto& d : vars["plugin-path"].as<std::vector<std::string>>()) {
+      // A folder named on the command line is meant to hold plugins: a typo
+      // must not fall back silently to the built-in folder's plugins.
+      std::error_code ec;
+      if (!std::filesystem::exists(d, ec))
+        throw std::runtime_error("--plugin-path " + d + ": no such folder");
+      if (!std::filesystem::is_directory(d, ec))
+        throw std::runtime_error("--plugin-path " + d + ": is a file, expected a folder of plugin libraries");
+      extra.emplace_back(d);
+    }
   }
   return kernel::PluginRegistry(kernel::PluginRegistry::default_search_path(extra));
 }

@@ -41,6 +41,7 @@ void add_plugin_path_option(po::options_description& options);
 void add_set_option(po::options_description& options);
 
 // The registry over --plugin-path folders, GRANULA_PLUGIN_PATH and the built-in folder.
+// A --plugin-path that is no folder is a std::runtime_error (exit code 1).
 kernel::PluginRegistry make_registry(const po::variables_map& vars);
 
 // The --set overrides in order. Throws UsageError for a malformed one.

@@ -1,11 +1,13 @@
 // SPDX-License-Identifier: MIT
-// `granula check CONFIG`: validate a config exactly as run does, run nothing.
+// `granula check CONFIG`: validate a config and set it up exactly as run does
+// (plugins' set-up included), run no step, write nothing.
 #include "cli/command_check.hpp"
 
 #include <iostream>
 
 #include "cli/cli_common.hpp"
 #include "config/config.hpp"
+#include "sim/setup_only.hpp"
 
 namespace granula::cli {
 
@@ -21,7 +23,8 @@ int command_check(const std::vector<std::string>& args) {
   if (p.positional.empty()) throw UsageError("check needs a CONFIG file");
   setup_logging(spdlog::level::warn);
   kernel::PluginRegistry registry = make_registry(p.vars);
-  kernel::load_config(p.positional[0], overrides_of(p.vars), registry);
+  const kernel::LoadedConfig config = kernel::load_config(p.positional[0], overrides_of(p.vars), registry);
+  kernel::set_up_without_running(config, registry);
   std::cout << "ok: " << p.positional[0] << "\n";
   return 0;
 }

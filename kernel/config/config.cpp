@@ -12,6 +12,7 @@
 #include "config/config_base.hpp"
 #include "config/json_text.hpp"
 #include "config/param_references.hpp"
+#include "config/pipeline_checks.hpp"
 #include "config/scene_checks.hpp"
 #include "config/schema_check.hpp"
 #include "config/suggest.hpp"
@@ -92,6 +93,8 @@ std::vector<ConfigProblem> check_pipeline(json& doc, PluginRegistry& registry, c
   resolve_param_paths(doc, valid, base_dir);
   const auto refs = check_instance_references(doc, valid);
   problems.insert(problems.end(), refs.begin(), refs.end());
+  const auto repeated = check_repeated_force_plugins(doc, valid);
+  problems.insert(problems.end(), repeated.begin(), repeated.end());
   return problems;
 }
 
@@ -167,6 +170,9 @@ LoadedConfig load_default_config(const std::vector<ConfigOverride>& overrides, P
 }
 
 json read_json_file(const std::filesystem::path& file, const std::string& source_name) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(file, ec))
+    throw ConfigError(source_name, {{"", "is a folder, expected a JSON config file"}});
   std::ifstream in(file, std::ios::binary);
   if (!in) {
     throw ConfigError(source_name, {{"", std::string("cannot read the file: ") + std::strerror(errno)}});

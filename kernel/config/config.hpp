@@ -68,10 +68,22 @@ ConfigOverride parse_override(const std::string& text);
 // Applies the overrides in order. A pointer whose parent does not exist is a
 // problem naming that parent (with "did you mean" over the keys that do).
 std::vector<ConfigProblem> apply_overrides(nlohmann::json& doc, const std::vector<ConfigOverride>& overrides);
+// Arrays and objects nested deeper than this are refused while parsing
+// (docs/config.md, Limits): the validator, merge_patch and valijson recurse
+// over the document, and a 50,000-level document would overflow the stack.
+// The shipped configs nest at most 7 levels.
+inline constexpr int kMaxJsonNesting = 64;
+
 // Parses a JSON file; a syntax error is a ConfigError naming line and column,
-// and so is a key that appears twice in one object.
+// and so is a key that appears twice in one object, nesting deeper than
+// kMaxJsonNesting (at its pointer) and a number beyond a double's range (at
+// its pointer). A folder or a missing file is a ConfigError saying so.
 nlohmann::json read_json_file(const std::filesystem::path& file, const std::string& source_name);
 nlohmann::json parse_json_text(const std::string& text, const std::string& source_name);
+// A --set value: JSON text, limited like a file. Throws nlohmann's parse_error
+// for text that is not JSON, std::invalid_argument for nesting too deep or a
+// number out of range.
+nlohmann::json parse_json_value(const std::string& text);
 // Every problem of a document (overrides already applied), filling the
 // kernel's and the plugins' defaults into it on the way, and making the
 // plugins' relative input paths absolute against base_dir (if not empty).

@@ -20,9 +20,10 @@ std::string kind_of(const json& v) {
   return "a value";
 }
 
+// Throws std::invalid_argument for JSON that is too deep or overflows a double.
 json parse_value(const std::string& text) {
   try {
-    return json::parse(text);
+    return parse_json_value(text);
   } catch (const json::parse_error&) {
     return json(text);  // not JSON: the text itself, so --set /output/dir=out2 needs no quotes
   }
@@ -93,7 +94,13 @@ std::vector<ConfigProblem> apply_overrides(json& doc, const std::vector<ConfigOv
     }
     if (!ok) continue;
     const std::string& last = tokens.back();
-    const json value = parse_value(o.value);
+    json value;
+    try {
+      value = parse_value(o.value);
+    } catch (const std::invalid_argument& e) {
+      problems.push_back({o.pointer, std::string("cannot set: ") + e.what()});
+      continue;
+    }
     if (cur->is_object()) {
       (*cur)[last] = value;
     } else if (cur->is_array() && (last == "-" || (is_array_index(last) && std::stoul(last) == cur->size()))) {

@@ -2,6 +2,7 @@
 #include "config/scene_checks.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <map>
 #include <string>
 
@@ -83,6 +84,24 @@ void check_box(const json& box, const std::string& pointer, std::vector<ConfigPr
   }
 }
 
+// Steps a duration gives (rounded, as the scene builder counts them): at least
+// one, and no more than /time/steps may be (2^53, exact as step x dt).
+void check_step_count(const json& time, std::vector<ConfigProblem>& problems) {
+  if (!time.is_object() || !time.contains("dt") || !time.contains("duration")) return;
+  const json& dt = time["dt"];
+  const json& duration = time["duration"];
+  if (!dt.is_number() || !duration.is_number() || !(dt.get<double>() > 0.0) || !(duration.get<double>() > 0.0)) return;
+  const double steps = std::round(duration.get<double>() / dt.get<double>());
+  constexpr double kMaxSteps = 9007199254740992.0;  // 2^53
+  if (steps < 1.0) {
+    problems.push_back({"/time/duration", "expected at least one time step (/time/dt = " + dt.dump() + " s), got " +
+                                              duration.dump() + " s, which rounds to 0 steps"});
+  } else if (!(steps <= kMaxSteps)) {
+    problems.push_back({"/time/duration", "expected at most 2^53 time steps of /time/dt = " + dt.dump() + " s, got " +
+                                              duration.dump() + " s (" + json(steps).dump() + " steps)"});
+  }
+}
+
 }  // namespace
 
 std::vector<ConfigProblem> check_scene_consistency(const json& doc) {
@@ -114,6 +133,7 @@ std::vector<ConfigProblem> check_scene_consistency(const json& doc) {
     }
   }
 
+  if (doc.contains("time")) check_step_count(doc["time"], problems);
   if (doc.contains("domain")) check_box(doc["domain"], "/domain", problems);
   if (const json* blocks = array_at(doc, "particles")) {
     for (std::size_t i = 0; i < blocks->size(); ++i) {

@@ -2,6 +2,7 @@
 #include "config/schema_check.hpp"
 
 #include <algorithm>
+#include <cstdint>
 #include <functional>
 #include <optional>
 #include <set>
@@ -73,6 +74,17 @@ Classified classify(const std::string& d) {
 }
 
 std::string number_text(const json& n) { return n.dump(); }
+
+// Whether a schema that applies here says "integer" (alone or among types).
+bool declares_integer(const SchemaList& expanded) {
+  for (const json* s : expanded) {
+    const auto t = s->find("type");
+    if (t == s->end()) continue;
+    if (*t == "integer") return true;
+    if (t->is_array() && std::find(t->begin(), t->end(), json("integer")) != t->end()) return true;
+  }
+  return false;
+}
 
 // JSON type names `value` satisfies ("integer" also satisfies "number").
 bool has_type(const json& value, const std::string& type) {
@@ -338,6 +350,17 @@ std::vector<ConfigProblem> check_against_schema(const json& doc, const SchemaRes
     if (flag && *flag == true && value.is_array() && !value.empty() && !flagged.count(where) &&
         std::all_of(value.begin(), value.end(), [](const json& x) { return x.is_number() && x.get<double>() == 0.0; })) {
       problems.push_back({where, "must be a non-zero vector, got " + short_json(value)});
+    }
+    // An integer key takes values that fit a signed 64-bit integer. valijson
+    // reads integers as int64, so 2^63 .. 2^64-1 (nlohmann's unsigned range)
+    // would wrap to negative numbers and pass or fail by accident; larger
+    // literals parse as doubles and fail the type check already.
+    if (value.is_number_unsigned() && value.get<std::uint64_t>() > static_cast<std::uint64_t>(INT64_MAX) &&
+        declares_integer(expanded)) {
+      const std::string message = "expected an integer below 2^63 (at most 9223372036854775807), got " + value.dump();
+      const auto same = std::find_if(problems.begin(), problems.end(), [&](const ConfigProblem& p) { return p.pointer == where; });
+      if (same != problems.end()) same->message = message;  // valijson's verdict on the wrapped value
+      else problems.push_back({where, message});
     }
     return false;
   });

@@ -11,6 +11,7 @@
 
 #include <fmt/format.h>
 
+#include "core/input_file.hpp"
 #include "generate/text_parse.hpp"
 
 namespace granula::kernel {
@@ -202,6 +203,7 @@ class LammpsParser {
         fail(line_no_, fmt::format("duplicate atom id {} (first on line {})", id, it->second.line));
       }
       out_.particles.add(uid, options_.species, x, diameter / 2.0);
+      out_.particles.line.push_back(line_no_);
       out_.type.push_back(static_cast<std::int32_t>(type));
       out_.density.push_back(density);
     }
@@ -254,8 +256,9 @@ LammpsData parse_lammps_data(std::istream& in, const std::string& source, const 
 }
 
 LammpsData read_lammps_data(const std::filesystem::path& file, const LammpsReadOptions& options) {
+  if (const std::string why = input_file_problem(file, "a LAMMPS data file"); !why.empty())
+    throw ParticleInputError(file.string(), 0, why);
   std::ifstream in(file);
-  if (!in) throw ParticleInputError(file.string(), 0, "cannot open the LAMMPS data file for reading");
   return parse_lammps_data(in, file.string(), options);
 }
 

@@ -10,21 +10,29 @@
 
 #include <fmt/format.h>
 
+#include "core/input_file.hpp"
 #include "generate/text_parse.hpp"
 
 namespace granula::kernel {
 
 namespace {
 
-constexpr std::array<const char*, 12> kBuiltinColumns = {"id", "species", "radius", "x",  "y",  "z",
-                                                         "vx", "vy",      "vz",     "wx", "wy", "wz"};
+// "mass" is the column particles_final.csv writes (granula/particle_csv.hpp):
+// derived, so it is only checked (CsvReadOptions::expected_mass), never used.
+constexpr std::array<const char*, 13> kBuiltinColumns = {"id", "species", "radius", "x",  "y",  "z",   "vx",
+                                                         "vy", "vz",      "wx",     "wy", "wz", "mass"};
+constexpr std::array<const char*, 3> kVec3Suffixes = {"_x", "_y", "_z"};
+// A mass written with 17 digits reads back exactly; this leaves room for a
+// file written by other tools with fewer digits (12 significant digits).
+constexpr double kMassTolerance = 1e-12;
 
 // Where each known column sits in a row (-1: absent).
 struct Layout {
   std::size_t columns = 0;
-  int id = -1, species = -1, radius = -1;
+  int id = -1, species = -1, radius = -1, mass = -1;
   std::array<int, 3> x{-1, -1, -1}, v{-1, -1, -1}, w{-1, -1, -1};
   std::vector<std::pair<int, std::size_t>> fields;  // (column, field index in the records)
+  std::vector<std::pair<std::array<int, 3>, std::size_t>> vec3_fields;  // (columns, vec3 field index)
 };
 
 class CsvParser {
@@ -62,7 +70,28 @@ class CsvParser {
   std::vector<std::string> known_columns() const {
     std::vector<std::string> known(kBuiltinColumns.begin(), kBuiltinColumns.end());
     known.insert(known.end(), options_.allowed_fields.begin(), options_.allowed_fields.end());
+    for (const auto& name : options_.allowed_vec3_fields)
+      for (const char* suffix : kVec3Suffixes) known.push_back(name + suffix);
     return known;
+  }
+
+  bool is_vec3_column(const std::string& name) const {
+    std::string field;
+    int component = 0;
+    return vec3_column(name, &field, &component);
+  }
+
+  // "<field>_x" (_y, _z) of an allowed vec3 field: its name and the component.
+  bool vec3_column(const std::string& name, std::string* field, int* component) const {
+    if (name.size() < 3) return false;
+    for (int k = 0; k < 3; ++k) {
+      if (name.compare(name.size() - 2, 2, kVec3Suffixes[static_cast<std::size_t>(k)]) != 0) continue;
+      *field = name.substr(0, name.size() - 2);
+      *component = k;
+      const auto& allowed = options_.allowed_vec3_fields;
+      return std::find(allowed.begin(), allowed.end(), *field) != allowed.end();
+    }
+    return false;
   }
 
   void read_header(const std::string& line) {
@@ -85,6 +114,10 @@ class CsvParser {
     }
     check_triple(layout_.v, {"vx", "vy", "vz"});
     check_triple(layout_.w, {"wx", "wy", "wz"});
+    for (const auto& [columns, field] : layout_.vec3_fields) {
+      const std::string& f = out_.vec3_names[field];
+      check_triple(columns, {(f + "_x").c_str(), (f + "_y").c_str(), (f + "_z").c_str()});
+    }
     if (layout_.radius < 0 && !(options_.default_radius && *options_.default_radius > 0.0)) {
       fail(line_no_, "expected a 'radius' column or a default radius for this entry (the species' radius), "
                      "found neither");
@@ -101,21 +134,34 @@ class CsvParser {
       layout_.species = c;
     } else if (name == "radius") {
       layout_.radius = c;
+    } else if (name == "mass") {
+      layout_.mass = c;
     } else if (auto it = kSlots.find(name); it != kSlots.end()) {
       auto& triple = it->second.first == 'x' ? layout_.x : (it->second.first == 'v' ? layout_.v : layout_.w);
       triple[static_cast<std::size_t>(it->second.second)] = c;
     } else if (std::find(options_.allowed_fields.begin(), options_.allowed_fields.end(), name) !=
                options_.allowed_fields.end()) {
       layout_.fields.emplace_back(c, out_.add_field(name));
+    } else if (is_vec3_column(name)) {
+      std::string field;
+      int component = 0;
+      vec3_column(name, &field, &component);
+      const std::size_t f = out_.add_vec3_field(field);
+      auto entry = std::find_if(layout_.vec3_fields.begin(), layout_.vec3_fields.end(),
+                                [f](const auto& e) { return e.second == f; });
+      if (entry == layout_.vec3_fields.end()) entry = layout_.vec3_fields.insert(entry, {{-1, -1, -1}, f});
+      entry->first[static_cast<std::size_t>(component)] = c;
     } else {
       const auto known = known_columns();
       const std::string guess = text::closest(name, known);
-      fail(line_no_, fmt::format("unknown column '{}'; {}known: {}", name,
-                                 guess.empty() ? "" : fmt::format("did you mean '{}'? ", guess), text::join(known)));
+      fail(line_no_, fmt::format("unknown column '{}': neither the kernel nor a plugin of this pipeline declares a "
+                                 "particle field of that name; {}known: {}",
+                                 name, guess.empty() ? "" : fmt::format("did you mean '{}'? ", guess),
+                                 text::join(known)));
     }
   }
 
-  void check_triple(const std::array<int, 3>& triple, const std::array<const char*, 3>& names) const {
+  void check_triple(const std::array<int, 3>& triple, const std::array<std::string, 3>& names) const {
     const int present = (triple[0] >= 0) + (triple[1] >= 0) + (triple[2] >= 0);
     if (present == 0 || present == 3) return;
     std::vector<std::string> found, missing;
@@ -168,10 +214,29 @@ class CsvParser {
     const Vec3 x = triple(cells, layout_.x, {"x", "y", "z"});
     const Vec3 v = layout_.v[0] >= 0 ? triple(cells, layout_.v, {"vx", "vy", "vz"}) : Vec3{};
     const Vec3 w = layout_.w[0] >= 0 ? triple(cells, layout_.w, {"wx", "wy", "wz"}) : Vec3{};
+    if (layout_.mass >= 0 && options_.expected_mass) check_mass(number(cells, layout_.mass, "mass"), species, radius);
     const std::size_t p = out_.add(id, species, x, radius, v, w);
+    out_.line.push_back(line_no_);
     for (const auto& [column, field] : layout_.fields) {
       out_.field_values[field][p] = number(cells, column, out_.field_names[field].c_str());
     }
+    for (const auto& [columns, field] : layout_.vec3_fields) {
+      const std::string& f = out_.vec3_names[field];
+      out_.vec3_values[field][p] = triple(cells, columns, {(f + "_x").c_str(), (f + "_y").c_str(), (f + "_z").c_str()});
+    }
+  }
+
+  // The kernel derives mass from the species' material and the radius; a file
+  // whose masses disagree was written with another density, or by a pipeline
+  // whose plugins change mass (coating) and that this one lacks.
+  void check_mass(double mass, std::int32_t species, double radius) const {
+    const double expected = options_.expected_mass(species, radius);
+    if (std::abs(mass - expected) <= kMassTolerance * expected) return;
+    fail(line_no_, fmt::format("column 'mass' is {:.17g} kg, but the species' material density and the radius give "
+                               "{:.17g} kg (relative difference {:.3g}): the file was written with another density, "
+                               "or by a pipeline with a plugin that changes mass; drop the column to take the "
+                               "kernel's mass",
+                               mass, expected, std::abs(mass - expected) / expected));
   }
 
   std::int32_t species_index(std::string_view cell) const {
@@ -202,8 +267,9 @@ ParticleRecords parse_particle_csv(std::istream& in, const std::string& source, 
 }
 
 ParticleRecords read_particle_csv(const std::filesystem::path& file, const CsvReadOptions& options) {
+  if (const std::string why = input_file_problem(file, "a particle CSV file"); !why.empty())
+    throw ParticleInputError(file.string(), 0, why);
   std::ifstream in(file);
-  if (!in) throw ParticleInputError(file.string(), 0, "cannot open the particle CSV file for reading");
   return parse_particle_csv(in, file.string(), options);
 }
 

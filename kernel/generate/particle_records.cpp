@@ -24,6 +24,7 @@ void ParticleRecords::reserve(std::size_t n) {
   angular_velocity.reserve(n);
   radius.reserve(n);
   for (auto& values : field_values) values.reserve(n);
+  for (auto& values : vec3_values) values.reserve(n);
 }
 
 std::size_t ParticleRecords::add(std::uint64_t particle_id, std::int32_t particle_species, const Vec3& x,
@@ -35,6 +36,7 @@ std::size_t ParticleRecords::add(std::uint64_t particle_id, std::int32_t particl
   angular_velocity.push_back(w);
   radius.push_back(r);
   for (auto& values : field_values) values.push_back(0.0);
+  for (auto& values : vec3_values) values.push_back(Vec3{});
   return id.size() - 1;
 }
 
@@ -51,10 +53,24 @@ std::optional<std::size_t> ParticleRecords::find_field(const std::string& name) 
   return static_cast<std::size_t>(it - field_names.begin());
 }
 
+std::size_t ParticleRecords::add_vec3_field(const std::string& name) {
+  if (auto f = find_vec3_field(name)) return *f;
+  vec3_names.push_back(name);
+  vec3_values.emplace_back(size(), Vec3{});
+  return vec3_names.size() - 1;
+}
+
+std::optional<std::size_t> ParticleRecords::find_vec3_field(const std::string& name) const {
+  const auto it = std::find(vec3_names.begin(), vec3_names.end(), name);
+  if (it == vec3_names.end()) return std::nullopt;
+  return static_cast<std::size_t>(it - vec3_names.begin());
+}
+
 void ParticleRecords::append(const ParticleRecords& other) {
   // Fields first, while size() is still the old size, so new fields get 0 for
   // the particles already here.
   for (const auto& name : other.field_names) add_field(name);
+  for (const auto& name : other.vec3_names) add_vec3_field(name);
   reserve(size() + other.size());
   for (std::size_t f = 0; f < field_names.size(); ++f) {
     auto& values = field_values[f];
@@ -62,6 +78,14 @@ void ParticleRecords::append(const ParticleRecords& other) {
       values.insert(values.end(), other.field_values[*g].begin(), other.field_values[*g].end());
     } else {
       values.resize(values.size() + other.size(), 0.0);
+    }
+  }
+  for (std::size_t f = 0; f < vec3_names.size(); ++f) {
+    auto& values = vec3_values[f];
+    if (auto g = other.find_vec3_field(vec3_names[f])) {
+      values.insert(values.end(), other.vec3_values[*g].begin(), other.vec3_values[*g].end());
+    } else {
+      values.resize(values.size() + other.size(), Vec3{});
     }
   }
   id.insert(id.end(), other.id.begin(), other.id.end());
@@ -89,10 +113,11 @@ std::optional<std::size_t> ParticleRecords::find_duplicate_id() const {
 bool ParticleRecords::consistent() const {
   const std::size_t n = size();
   if (species.size() != n || position.size() != n || velocity.size() != n || angular_velocity.size() != n ||
-      radius.size() != n || field_values.size() != field_names.size()) {
+      radius.size() != n || field_values.size() != field_names.size() || vec3_values.size() != vec3_names.size()) {
     return false;
   }
-  return std::all_of(field_values.begin(), field_values.end(), [n](const auto& v) { return v.size() == n; });
+  return std::all_of(field_values.begin(), field_values.end(), [n](const auto& v) { return v.size() == n; }) &&
+         std::all_of(vec3_values.begin(), vec3_values.end(), [n](const auto& v) { return v.size() == n; });
 }
 
 }  // namespace granula::kernel

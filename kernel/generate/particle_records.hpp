@@ -38,6 +38,13 @@ struct ParticleRecords {
   std::vector<double> radius;
   std::vector<std::string> field_names;
   std::vector<std::vector<double>> field_values;  // field_values[f][p]
+  // Vec3 fields (a CSV's <name>_x, <name>_y, <name>_z columns), likewise.
+  std::vector<std::string> vec3_names;
+  std::vector<std::vector<Vec3>> vec3_values;  // vec3_values[f][p]
+  // The line of each particle in the file it was read from (1-based), so set-up
+  // errors can name it; empty for fills. Only the readers fill it: append()
+  // leaves it out, since a scene's records come from several files.
+  std::vector<std::size_t> line;
 
   std::size_t size() const { return id.size(); }
   bool empty() const { return id.empty(); }
@@ -52,6 +59,9 @@ struct ParticleRecords {
   std::size_t add_field(const std::string& name);
   // Index of field `name`, or nullopt.
   std::optional<std::size_t> find_field(const std::string& name) const;
+  // The same for vec3 fields.
+  std::size_t add_vec3_field(const std::string& name);
+  std::optional<std::size_t> find_vec3_field(const std::string& name) const;
 
   // Appends all of `other`. Fields are matched by name; a field only one side
   // has is 0 for the particles of the other side.

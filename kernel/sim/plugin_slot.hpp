@@ -6,6 +6,7 @@
 #include <chrono>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include <spdlog/spdlog.h>
 
@@ -27,9 +28,18 @@ class PluginLog {
   LogSink sink_{};
 };
 
+// A file (name, pattern or folder) a plugin declared it writes into the
+// output folder (Declarations::output_file), and the params key that chose it.
+struct OutputClaim {
+  std::string name;
+  std::string param;
+};
+
 struct PluginSlot {
   std::unique_ptr<PluginInstance> instance;
   std::unique_ptr<PluginLog> log;
+  std::vector<OutputClaim> output_files;  // declared in declare()
+  bool changes_mass = false;              // declared Declarations::changes_particle_mass()
   double seconds = 0.0;      // wall time inside the plugin's stage calls
   double force_sum = 0.0;    // sum of |force| it added on sample steps
   std::uint64_t calls = 0;

@@ -9,7 +9,9 @@
 #include "generate/particle_files.hpp"
 #include "generate/region_fill.hpp"
 #include "plugin_host/plugin_registry.hpp"
+#include "sim/output_claims.hpp"
 #include "sim/run.hpp"
+#include "sim/setup_checks.hpp"
 #include "walls/stl_reader.hpp"
 #include "walls/wall_set.hpp"
 
@@ -36,7 +38,10 @@ SimulationSettings read_settings(const LoadedConfig& config, const SceneOptions&
   }
   s.expected_impact_speed = time.at("expected_impact_speed").get<double>();
   const json& guard = d.at("run").at("stability_guard");
-  s.guard.enabled = guard.at("enabled").get<bool>();
+  // A config turns off the full guard only; its floor (non-finite state,
+  // particles lost at once) holds for every run (docs/stability.md).
+  s.guard.enabled = true;
+  s.guard.full = guard.at("enabled").get<bool>();
   s.guard.check_every = guard.at("check_every").get<std::uint64_t>();
   s.guard.max_overlap_fraction = guard.at("max_overlap_fraction").get<double>();
   const std::string energy = guard.at("energy_check").get<std::string>();
@@ -165,14 +170,20 @@ void add_pipeline(const LoadedConfig& config, PluginRegistry& registry, Simulati
   }
 }
 
+// The per-particle fields the pipeline declared, which a particle file may set.
+struct DeclaredFields {
+  std::vector<std::string> scalars, vec3s;
+  bool mass_changes = false;  // a plugin changes mass (and re-derives it at set-up)
+};
+
+ParticleRecords read_particle_file(const LoadedConfig& config, std::size_t k, const MaterialTable& table,
+                                   const ParticleRecords& so_far, const DeclaredFields& fields);
+
 ParticleRecords read_particle_entry(const LoadedConfig& config, std::size_t k, const MaterialTable& table,
-                                    const ParticleRecords& so_far, const std::vector<std::string>& field_names,
-                                    std::uint64_t seed) {
+                                    const ParticleRecords& so_far, const DeclaredFields& fields, std::uint64_t seed) {
   const json& e = config.doc.at("particles")[k];
   const std::string ptr = fmt::format("/particles/{}", k);
   const std::string type = e.at("type").get<std::string>();
-  std::vector<std::string> species_names;
-  for (const auto& s : table.species) species_names.push_back(s.name);
   const std::int32_t species = e.contains("species") ? table.species_index(e.at("species").get<std::string>()) : 0;
   const Species& sp = table.species.at(static_cast<std::size_t>(std::max(species, 0)));
   if (type == "fill") {
@@ -200,13 +211,40 @@ ParticleRecords read_particle_entry(const LoadedConfig& config, std::size_t k, c
     spec.where = where(config, ptr);
     return fill_region(spec, ExistingSpheres{so_far.position, so_far.radius});
   }
+  // A file's own messages name the file and line; the entry's pointer goes in front.
+  try {
+    return read_particle_file(config, k, table, so_far, fields);
+  } catch (const SceneError&) {
+    throw;
+  } catch (const std::exception& ex) {
+    throw SceneError(where(config, ptr) + ": " + ex.what());
+  }
+}
+
+ParticleRecords read_particle_file(const LoadedConfig& config, std::size_t k, const MaterialTable& table,
+                                   const ParticleRecords& so_far, const DeclaredFields& fields) {
+  const json& e = config.doc.at("particles")[k];
+  const std::string ptr = fmt::format("/particles/{}", k);
+  const std::string type = e.at("type").get<std::string>();
+  std::vector<std::string> species_names;
+  for (const auto& s : table.species) species_names.push_back(s.name);
+  const std::int32_t species = e.contains("species") ? table.species_index(e.at("species").get<std::string>()) : 0;
+  const Species& sp = table.species.at(static_cast<std::size_t>(std::max(species, 0)));
   const std::filesystem::path file = config.base_dir / e.at("file").get<std::string>();
   if (type == "csv") {
     CsvReadOptions opt;
     opt.species_names = species_names;
     opt.default_species = species;
     if (sp.min_radius == sp.max_radius) opt.default_radius = sp.max_radius;
-    opt.allowed_fields = field_names;
+    opt.allowed_fields = fields.scalars;
+    opt.allowed_vec3_fields = fields.vec3s;
+    // particles_final.csv carries the mass; where no plugin changes mass it
+    // must be the kernel's own (add_particles), else the plugins re-derive it.
+    if (!fields.mass_changes)
+      opt.expected_mass = [&table](std::int32_t s, double r) {
+        const Species& of = table.species.at(static_cast<std::size_t>(s));
+        return table.materials[static_cast<std::size_t>(of.material)].density * 4.0 / 3.0 * M_PI * r * r * r;
+      };
     opt.first_id = so_far.next_id();
     return read_particle_csv(file, opt);
   }
@@ -228,20 +266,41 @@ ParticleRecords read_particle_entry(const LoadedConfig& config, std::size_t k, c
   return std::move(data.particles);
 }
 
-void add_particles(const LoadedConfig& config, Simulation& sim) {
+// Adds the initial particles; returns where each came from (by store index).
+std::vector<ParticleOrigin> add_particles(const LoadedConfig& config, Simulation& sim) {
   const MaterialTable& table = sim.materials();
   ParticleStore& store = sim.store();
-  std::vector<std::string> field_names;
-  for (const auto& f : store.scalar_fields()) field_names.push_back(f.name);
+  DeclaredFields fields;
+  for (const auto& f : store.scalar_fields()) fields.scalars.push_back(f.name);
+  for (const auto& f : store.vec3_fields()) fields.vec3s.push_back(f.name);
+  EntryContext checks;
+  checks.config = &config;
+  checks.table = &table;
+  checks.domain_min = sim.settings().domain_min;
+  checks.domain_max = sim.settings().domain_max;
+  for (const PluginSlot& slot : sim.plugins()) {
+    fields.mass_changes = fields.mass_changes || slot.changes_mass;
+    checks.has_source = checks.has_source || slot.has(kRoleSource);
+  }
   const std::uint64_t seed = config.doc.at("run").at("seed").get<std::uint64_t>();
   ParticleRecords all;
+  std::vector<ParticleOrigin> origins;
   const std::size_t entries = config.doc.at("particles").size();
   for (std::size_t k = 0; k < entries; ++k) {
+    ParticleRecords entry;
     try {
-      all.append(read_particle_entry(config, k, table, all, field_names, seed));
+      entry = read_particle_entry(config, k, table, all, fields, seed);
     } catch (const std::exception& e) {
       throw SceneError(e.what());
     }
+    check_particle_entry(checks, k, entry);
+    if (all.size() + entry.size() > kMaxParticles)
+      throw SceneError(fmt::format("{}: the scene would hold {} particles, more than the {} the particle store "
+                                   "can index",
+                                   where(config, fmt::format("/particles/{}", k)), all.size() + entry.size(),
+                                   kMaxParticles));
+    for (std::size_t p = 0; p < entry.size(); ++p) origins.push_back({k, p < entry.line.size() ? entry.line[p] : 0});
+    all.append(entry);
   }
   if (const auto dup = all.find_duplicate_id())
     throw SceneError(fmt::format("{}: particle id {} appears twice", config.source_name, all.id[*dup]));
@@ -258,6 +317,12 @@ void add_particles(const LoadedConfig& config, Simulation& sim) {
     if (!id.valid()) throw SceneError(fmt::format("{}: particle field '{}' is not provided by any plugin", config.source_name, all.field_names[f]));
     store.scalar(id) = all.field_values[f];
   }
+  for (std::size_t f = 0; f < all.vec3_names.size(); ++f) {
+    const ParticleVec3Id id = store.find_vec3(all.vec3_names[f]);
+    if (!id.valid()) throw SceneError(fmt::format("{}: particle field '{}' is not provided by any plugin", config.source_name, all.vec3_names[f]));
+    store.vec3(id) = all.vec3_values[f];
+  }
+  return origins;
 }
 
 }  // namespace
@@ -271,7 +336,9 @@ std::unique_ptr<Simulation> build_scene(const LoadedConfig& config, PluginRegist
   // The simulation does not know the config's file: name it here.
   try {
     sim->declare_plugins();
-    add_particles(config, *sim);
+    check_output_claims(config, sim->plugins());
+    const std::vector<ParticleOrigin> origins = add_particles(config, *sim);
+    check_scene(config, *sim, origins);
     sim->initialize();
   } catch (const SceneError& e) {
     const std::string what = e.what();

@@ -60,16 +60,30 @@ class Simulation::Declarer final : public Declarations {
   ObservableId observable(const char* name, const char* unit) override {
     return sim_.observables_.add(name, unit ? unit : "");
   }
-  void changes_particle_mass() override { changes_mass_ = true; }
+  void changes_particle_mass() override {
+    changes_mass_ = true;
+    if (PluginSlot* s = slot()) s->changes_mass = true;
+  }
   void hold_pairs(PairHistoryId field) override { hold(sim_.pair_holds_, field, sim_.neighbors_.history().fields().size()); }
   void hold_wall_contacts(PairHistoryId field) override {
     hold(sim_.wall_holds_, field, sim_.walls_.history().fields().size());
   }
   void passive_forces() override { passive_ = true; }
+  void output_file(const char* name, const char* param) override {
+    // The scene builder checks the claims against the kernel's files and each other's.
+    if (PluginSlot* s = slot()) s->output_files.push_back({name ? name : "", param ? param : ""});
+  }
   bool changes_mass() const { return changes_mass_; }
   bool passive() const { return passive_; }
 
  private:
+  // This plugin's slot (instance names are unique), where what the scene
+  // builder checks after declare() is kept.
+  PluginSlot* slot() {
+    for (auto& s : sim_.plugins_)
+      if (s.name() == plugin_) return &s;
+    return nullptr;
+  }
   void provided(const std::string& key) { sim_.provided_fields_.push_back(key); }
   void hold(std::vector<PairHistoryId>& holds, PairHistoryId field, std::size_t declared) {
     if (!field.valid() || static_cast<std::size_t>(field.index) >= declared)

@@ -153,7 +153,16 @@ void Simulation::arm_stability_guard() {
   guard_.energy_active = false;
   if (!g.enabled) {
     guard_.energy_off_reason = "the guard is off";
-    spdlog::info("stability guard: off (/run/stability_guard/enabled)");
+    spdlog::info("stability guard: off");
+    return;
+  }
+  if (!g.full) {
+    // The floor: what no run may pass silently, whatever the config says.
+    guard_.energy_off_reason = "/run/stability_guard/enabled is false";
+    spdlog::info(
+        "stability guard: floor only (/run/stability_guard/enabled is false): a non-finite state, checked every {} "
+        "step{}, and more than {:.3g} of the particles lost at once still stop the run",
+        g.check_every, g.check_every == 1 ? "" : "s", g.max_lost_fraction);
     return;
   }
   std::vector<std::string> reasons;
@@ -211,6 +220,7 @@ void Simulation::check_non_finite(std::uint64_t step) {
 
 void Simulation::check_stability() {
   const StabilityGuardSettings& g = settings_.guard;
+  if (!g.full) return;  // the floor: its non-finite check ran in the step
   // The smallest radius changes only where particles are inserted or a
   // plugin changes radii: otherwise it is the last one found.
   const bool radius = mass_change_roles_ != 0 || store_.next_id() != guard_.min_radius_next_id;

@@ -33,7 +33,12 @@ class ParticleStore;
 enum class EnergyCheck { kAuto, kOn, kOff };
 
 struct StabilityGuardSettings {
+  // The floor every run gets (issue 11, item 4): non_finite and
+  // particles_lost. A config cannot turn it off: /run/stability_guard/enabled
+  // false clears `full` only. Programs that build settings themselves may.
   bool enabled = true;
+  // The rest of the guard: overlap and energy_growth (the config's enabled).
+  bool full = true;
   std::uint64_t check_every = 1;
   double max_overlap_fraction = 0.1;
   EnergyCheck energy_check = EnergyCheck::kAuto;

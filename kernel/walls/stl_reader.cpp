@@ -10,6 +10,8 @@
 #include <iterator>
 #include <optional>
 
+#include "core/input_file.hpp"
+
 namespace granula::kernel {
 namespace {
 
@@ -218,12 +220,9 @@ std::vector<Triangle> parse_stl(std::string_view bytes, const std::string& name,
 }
 
 std::vector<Triangle> read_stl(const std::filesystem::path& file, double scale, StlReport* report) {
+  if (const std::string why = input_file_problem(file, "an STL file"); !why.empty())
+    throw StlError(file.string() + ": " + why);
   std::ifstream in(file, std::ios::binary);
-  if (!in) {
-    std::error_code ec;
-    const bool exists = std::filesystem::exists(file, ec);
-    throw StlError(file.string() + ": " + (exists ? "cannot be opened for reading" : "file not found"));
-  }
   const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   return parse_stl(bytes, file.string(), scale, report);
 }

@@ -17,6 +17,7 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <filesystem>
 #include <fstream>
 #include <istream>
 #include <sstream>
@@ -146,6 +147,10 @@ class RzGrid {
  public:
   // Reads a gas-field file (format above); throws RzGridError.
   static RzGrid read(const std::string& file) {
+    // std::ifstream opens a folder and then reads nothing: say what it is.
+    std::error_code ec;
+    if (std::filesystem::is_directory(file, ec))
+      throw RzGridError(file, 0, std::string("is a folder, expected the gas-field CSV file (header ") + kRzHeader + ")");
     std::ifstream in(file);
     if (!in)
       throw RzGridError(

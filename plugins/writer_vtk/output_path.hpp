@@ -8,6 +8,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "granula/plugin.hpp"
+
 namespace granula::writer {
 
 inline std::string checked_relative_path(const std::string& value, const char* key, bool allow_empty) {
@@ -24,6 +26,17 @@ inline std::string checked_relative_path(const std::string& value, const char* k
                                 (allow_empty ? "" : ", not empty") + ", got \"" + value + "\"");
   }
   return value;
+}
+
+// Declares a file (or a pattern with '*') that a writer puts at `folder/name`
+// of the output folder (folder may be empty) through AtomicFile: the name and
+// its temporary name, so the kernel can refuse a name that another writer or
+// the kernel itself also writes (Declarations::output_file).
+inline void declare_atomic_output(Declarations& d, const std::string& folder, const std::string& name,
+                                  const char* param) {
+  const std::string path = folder.empty() ? name : folder + "/" + name;
+  d.output_file(path.c_str(), param);
+  d.output_file((path + ".tmp").c_str(), param);
 }
 
 }  // namespace granula::writer

@@ -72,6 +72,18 @@ class GRANULA_VISIBLE Declarations {
   // grow (docs/stability.md). Appended at the end of the interface: plugins
   // built before it existed never call it, and are taken as not passive.
   virtual void passive_forces() {}
+  // A file the plugin writes into the run's output folder, relative to it:
+  // a name ("liquid.csv"), a pattern where '*' stands for any characters but
+  // '/' ("csv/particles_*.csv"), or a folder it fills, ending in '/' ("vtk/").
+  // `param` is the params key that chose it ("file"), for the kernel's
+  // message. The kernel refuses at set-up a name that could also be one of its
+  // own files (resolved_config.json, summary.json, timeseries.csv,
+  // contacts.csv, particles_final.csv, particles_failed.csv, checkpoints/) or
+  // another plugin's, naming both (docs/config.md, "Output files"). Declare
+  // every name written, temporaries included. Appended at the end of the
+  // interface: only the kernel implements Declarations, and plugins built
+  // before it existed never call it (their files are then not checked).
+  virtual void output_file(const char* /*name_or_pattern*/, const char* /*param*/) {}
 
  protected:
   ~Declarations() = default;
