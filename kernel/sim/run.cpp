@@ -266,9 +266,10 @@ int run_simulation(const LoadedConfig& config, const RunOptions& options, Plugin
   nlohmann::json summary =
       make_summary(*sim, accounting, wall, timed_wall, sim->particle_steps() - timed_ps_start, warmup, threads, n_initial);
   if (restart) summary["restarted_from"] = {{"checkpoint", resumed.file.string()}, {"step", resumed.data.step}};
+  // Without a config name the run was the default scene: `granula run --restart DIR`.
   const std::string how_to_continue =
-      fmt::format("granula run {} --restart {}", options.config_name.empty() ? config.source_name : options.config_name,
-                  out_dir.string());
+      options.config_name.empty() ? fmt::format("granula run --restart {}", out_dir.string())
+                                  : fmt::format("granula run {} --restart {}", options.config_name, out_dir.string());
   if (interrupted_by && !failure) {
     summary["status"] = "interrupted";
     summary["signal"] = interrupted_by == SIGINT ? "SIGINT" : interrupted_by == SIGTERM ? "SIGTERM" : std::to_string(interrupted_by);

@@ -172,8 +172,9 @@ inline json common_scene(std::uint64_t steps) {
   return doc;
 }
 
-// 120 pellets dropped at 0.5 m/s onto a disc turning at 300 rpm in a cylinder
-// (the lowest touch it within 200 steps, so contacts end early).
+// 200 pellets thrown at 1 m/s onto a disc turning at 300 rpm in a cylinder
+// (the lowest touch it within 50 steps: wall and pair contacts start and end
+// from the first checkpoint on).
 inline json dry_scene(std::uint64_t steps) {
   json doc = common_scene(steps);
   doc["domain"] = {{"min", {-0.04, -0.04, -0.01}}, {"max", {0.04, 0.04, 0.1}}};
@@ -182,10 +183,10 @@ inline json dry_scene(std::uint64_t steps) {
         {"material", "pellet"}, {"motion", {{"rotation", {{"axis_point", {0, 0, 0}}, {"axis", {0, 0, 1}}, {"rpm", 300}}}}}},
        {{"name", "side"}, {"type", "cylinder"}, {"base", {0, 0, -0.005}}, {"axis", {0, 0, 1}}, {"radius", 0.031},
         {"length", 0.1}, {"side", "inside"}, {"material", "pellet"}}});
-  doc["particles"] = json::array({{{"type", "fill"}, {"species", "p"}, {"count", 120},
-                                   {"region", {{"type", "cylinder"}, {"base", {0, 0, 0.0025}}, {"axis", {0, 0, 1}},
-                                               {"radius", 0.026}, {"length", 0.02}}},
-                                   {"velocity", {0, 0, -0.5}}}});
+  doc["particles"] = json::array({{{"type", "fill"}, {"species", "p"}, {"count", 200},
+                                   {"region", {{"type", "cylinder"}, {"base", {0, 0, 0.0002}}, {"axis", {0, 0, 1}},
+                                               {"radius", 0.024}, {"length", 0.03}}},
+                                   {"velocity", {0, 0, -1.0}}}});
   doc["pipeline"] = json::array(
       {{{"plugin", "body.gravity"}},
        {{"plugin", "contact.hertz_mindlin"}, {"params", {{"restitution", 0.73}, {"friction", 0.5}}}},
@@ -207,9 +208,9 @@ inline json wet_scene(const fs::path& dir, std::uint64_t steps) {
        {{"name", "side"}, {"type", "cylinder"}, {"base", {0, 0, -0.01}}, {"axis", {0, 0, 1}}, {"radius", 0.03},
         {"length", 0.11}, {"side", "inside"}, {"material", "pellet"}}});
   doc["particles"] = json::array({{{"type", "fill"}, {"species", "p"}, {"count", 100},
-                                   {"region", {{"type", "cylinder"}, {"base", {0, 0, 0.003}}, {"axis", {0, 0, 1}},
-                                               {"radius", 0.026}, {"length", 0.015}}},
-                                   {"velocity", {0, 0, -0.5}}}});
+                                   {"region", {{"type", "cylinder"}, {"base", {0, 0, 0.0002}}, {"axis", {0, 0, 1}},
+                                               {"radius", 0.02}, {"length", 0.015}}},
+                                   {"velocity", {0, 0, -1.0}}}});
   doc["pipeline"] = json::array(
       {{{"plugin", "body.gravity"}},
        {{"plugin", "contact.hertz_mindlin"}, {"params", {{"restitution", 0.73}, {"friction", 0.5}}}},

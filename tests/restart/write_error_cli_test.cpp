@@ -40,7 +40,7 @@ void check(const Case& c) {
 }  // namespace
 
 TEST(WriteErrors, ResolvedConfig) { check({"resolved_config.json", 100, false}); }
-TEST(WriteErrors, TimeSeriesMidRun) { check({"timeseries.csv", 3000, true}); }
+TEST(WriteErrors, TimeSeriesMidRun) { check({"timeseries.csv", 1200, true}); }
 TEST(WriteErrors, Contacts) { check({"contacts.csv", 200, true}); }
 TEST(WriteErrors, ParticlesFinal) { check({"particles_final.csv", 1000, true}); }
 TEST(WriteErrors, Checkpoint) { check({"checkpoint_000000000200.gck", 1000, true}); }
