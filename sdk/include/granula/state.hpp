@@ -13,6 +13,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <cstring>
+#include <stdexcept>
 #include <string>
 #include <type_traits>
 #include <vector>
@@ -49,7 +50,7 @@ class GRANULA_VISIBLE StateWriter {
 class GRANULA_VISIBLE StateReader {
  public:
   // Throws std::runtime_error when fewer than `size` bytes are left (a
-  // checkpoint that does not match what the plugin expects).
+  // checkpoint that does not match what the plugin expects); reads nothing then.
   virtual void read_bytes(void* data, std::size_t size) = 0;
   virtual std::size_t remaining() const = 0;
 
@@ -85,7 +86,9 @@ class GRANULA_VISIBLE StateReader {
  private:
   // A count larger than what is left is corrupt: refuse it before allocating.
   void check_count(std::uint64_t n, std::size_t item) {
-    if (n > remaining() / item) read_bytes(nullptr, remaining() + 1);  // throws with the reader's message
+    if (n > remaining() / item)
+      throw std::runtime_error("checkpoint state: a count of " + std::to_string(n) + " items of " +
+                               std::to_string(item) + " bytes, only " + std::to_string(remaining()) + " bytes left");
   }
 
  protected:
