@@ -12,6 +12,8 @@ endif()
 
 option(GRANULA_BUILD_TESTS "Build the test suite" ON)
 option(GRANULA_WERROR "Treat warnings in granula's own code as errors" ON)
+# GRANULA_SANITIZE (e.g. address,undefined) and GRANULA_FUZZ (clang): cmake/Sanitizers.cmake.
+include(cmake/Sanitizers.cmake)
 
 # Build layout the README promises: build/bin/granula, build/lib/granula/plugins/.
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/bin")

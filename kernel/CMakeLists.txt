@@ -29,7 +29,8 @@ set_property(SOURCE config/config.cpp APPEND PROPERTY COMPILE_DEFINITIONS
 install(DIRECTORY "${CMAKE_SOURCE_DIR}/configs/rotor_granulator" DESTINATION share/granula/configs
         PATTERN "runs" EXCLUDE PATTERN "*.work" EXCLUDE PATTERN "*.log" EXCLUDE)
 
-add_executable(granula cli/main.cpp)
+# GRANULA_SANITIZER_SOURCES: the sanitizer runtimes' options (cmake/Sanitizers.cmake), empty unless sanitized.
+add_executable(granula cli/main.cpp ${GRANULA_SANITIZER_SOURCES})
 target_link_libraries(granula PRIVATE granula_kernel)
 # Plugins are found relative to the executable: <bin>/../lib/granula/plugins.
 
