@@ -344,6 +344,10 @@ std::unique_ptr<Simulation> build_scene(const LoadedConfig& config, PluginRegist
     const std::string what = e.what();
     if (what.rfind(config.source_name, 0) == 0) throw;
     throw SceneError(config.source_name + ": " + what);
+  } catch (const PluginError& e) {
+    // A plugin's declare() or setup() failed ("plugin <name> (setup): ..."):
+    // a set-up error of this config, as check reports it too.
+    throw SceneError(config.source_name + ": " + e.what());
   }
   return sim;
 }

@@ -75,7 +75,13 @@ TEST_F(Cli, UsageErrorsExitWith2) {
 }
 
 TEST_F(Cli, CheckGoodAndBadConfigs) {
-  const auto good = write("good.json", valid_config());
+  // check builds the scene: without the files valid_config() names (the
+  // mesh, the particle files), which tests/setup_checks covers.
+  json scene = valid_config();
+  scene["walls"].erase(3);
+  scene["particles"].erase(3);
+  scene["particles"].erase(2);
+  const auto good = write("good.json", scene);
   auto r = granula("check '" + good + "'" + plugins_);
   EXPECT_EQ(r.code, 0) << r.out;
   EXPECT_EQ(r.out.rfind("ok: " + good + "\n", 0), 0u) << r.out;

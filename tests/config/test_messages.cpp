@@ -67,7 +67,7 @@ TEST(Messages, OutOfRangeNamesTheWholeRange) {
   const auto p = problems_of(doc);
   EXPECT_EQ(message_at(p, "/materials/0/poisson_ratio"), "must be >= 0 and < 0.5, got 0.5") << listing(p);
   EXPECT_EQ(message_at(p, "/materials/0/density"), "must be > 0, got -1") << listing(p);
-  EXPECT_EQ(message_at(p, "/particles/0/count"), "must be >= 1, got 0") << listing(p);
+  EXPECT_EQ(message_at(p, "/particles/0/count"), "must be >= 1 and <= 2147483647, got 0") << listing(p);
   EXPECT_EQ(message_at(p, "/pipeline/0/params/restitution"), "must be > 0 and <= 1, got 0") << listing(p);
   EXPECT_EQ(p.size(), 4u) << listing(p);
 }

@@ -207,7 +207,7 @@ TEST(LammpsData, ReadsAFileAndNamesItInErrors) {
     read_lammps_data(dir / "missing.data");
     FAIL() << "expected an error";
   } catch (const ParticleInputError& e) {
-    EXPECT_TRUE(contains(e.what(), "missing.data: cannot open")) << e.what();
+    EXPECT_TRUE(contains(e.what(), "missing.data: no such file (expected a LAMMPS data file)")) << e.what();
   }
   std::filesystem::remove_all(dir);
 }

@@ -86,7 +86,8 @@ TEST(ParticleCsv, HeaderOnlyGivesNoParticles) { EXPECT_EQ(parse("x,y,z\n").size(
 
 TEST(ParticleCsv, UnknownColumnSuggestsTheClosestKnownName) {
   const std::string e = error_of("x,y,z,liqid_volume\n0,0,0,1\n");
-  EXPECT_TRUE(contains(e, "particles.csv:1: unknown column 'liqid_volume'; did you mean 'liquid_volume'? known: "))
+  EXPECT_TRUE(contains(e, "particles.csv:1: unknown column 'liqid_volume': neither the kernel nor a plugin of this "
+                         "pipeline declares a particle field of that name; did you mean 'liquid_volume'? known: "))
       << e;
   EXPECT_TRUE(contains(e, "radius")) << e;
   EXPECT_TRUE(contains(e, "dry_volume")) << e;
@@ -160,7 +161,7 @@ TEST(ParticleCsv, ReadsAFileAndNamesItInErrors) {
     read_particle_csv(dir / "missing.csv", options());
     FAIL() << "expected an error";
   } catch (const ParticleInputError& e) {
-    EXPECT_TRUE(contains(e.what(), "missing.csv: cannot open")) << e.what();
+    EXPECT_TRUE(contains(e.what(), "missing.csv: no such file (expected a particle CSV file)")) << e.what();
   }
   std::filesystem::remove_all(dir);
 }
