@@ -82,6 +82,40 @@ TEST(ParticleCsv, MinimalFileTakesTheDefaults) {
   EXPECT_TRUE(p.field_names.empty());
 }
 
+// granula's own output (particles_final.csv, granula/particle_csv.hpp): every
+// column it writes reads back; the derived mass is checked, not taken.
+TEST(ParticleCsv, ReadsGranulasOwnOutputColumns) {
+  CsvReadOptions o = options();
+  o.allowed_vec3_fields = {"film_normal"};
+  const std::string header =
+      "id,species,x,y,z,vx,vy,vz,wx,wy,wz,radius,mass,liquid_volume,film_normal_x,film_normal_y,film_normal_z\n";
+  const ParticleRecords p = parse(header + "7,droplet,1,2,3,4,5,6,7,8,9,0.001,0.5,1e-9,0.25,-0.5,1\n", o);
+  ASSERT_EQ(p.size(), 1u);
+  EXPECT_EQ(p.id[0], 7u);
+  EXPECT_EQ(p.species[0], 1);
+  EXPECT_EQ(p.radius[0], 0.001);
+  EXPECT_EQ(p.angular_velocity[0].z, 9.0);
+  ASSERT_EQ(p.field_names, std::vector<std::string>{"liquid_volume"});
+  EXPECT_EQ(p.field_values[0][0], 1e-9);
+  ASSERT_EQ(p.vec3_names, std::vector<std::string>{"film_normal"});
+  EXPECT_EQ(p.vec3_values[0][0].x, 0.25);
+  EXPECT_EQ(p.vec3_values[0][0].y, -0.5);
+  EXPECT_EQ(p.vec3_values[0][0].z, 1.0);
+  EXPECT_EQ(p.line, std::vector<std::size_t>{2});
+
+  // The mass must be the kernel's (density x volume) where that is known.
+  o.expected_mass = [](std::int32_t, double r) { return 1000.0 * r; };
+  EXPECT_EQ(parse(header + "7,droplet,1,2,3,4,5,6,7,8,9,0.001,1,1e-9,0,0,1\n", o).size(), 1u);
+  const std::string e = error_of(header + "# a comment\n7,droplet,1,2,3,4,5,6,7,8,9,0.001,1.5,1e-9,0,0,1\n", o);
+  EXPECT_TRUE(contains(e, "particles.csv:3: column 'mass' is 1.5 kg, but the species' material density and the radius "
+                          "give 1 kg (relative difference 0.5)"))
+      << e;
+  // A vec3 field needs all three columns; one no plugin declares is unknown.
+  EXPECT_TRUE(contains(error_of("x,y,z,film_normal_x,film_normal_y\n0,0,0,1,2\n", o),
+                       "expected columns film_normal_x, film_normal_y, film_normal_z all together or none of them"));
+  EXPECT_TRUE(contains(error_of("x,y,z,spin_x\n0,0,0,1\n", o), "unknown column 'spin_x'"));
+}
+
 TEST(ParticleCsv, HeaderOnlyGivesNoParticles) { EXPECT_EQ(parse("x,y,z\n").size(), 0u); }
 
 TEST(ParticleCsv, UnknownColumnSuggestsTheClosestKnownName) {
