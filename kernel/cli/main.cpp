@@ -35,7 +35,7 @@ constexpr const char* kHelp =
     "granula: discrete element simulation of wet particle processes\n\n"
     "commands:\n"
     "  run [CONFIG]         run a config (no CONFIG: the built-in default scene)\n"
-    "  check CONFIG         validate a config and its plugins' params, run nothing\n"
+    "  check CONFIG         validate and set up a config as run does, run no step\n"
     "  plugins              list the plugins on the plugin path\n"
     "  plugins show ID      one plugin: summary, roles, parameters, schema\n"
     "  plot OUT_DIR ...     PNG figures of runs' output folders (needs matplotlib)\n"

@@ -71,7 +71,7 @@ std::vector<ConfigProblem> apply_overrides(nlohmann::json& doc, const std::vecto
 // Arrays and objects nested deeper than this are refused while parsing
 // (docs/config.md, Limits): the validator, merge_patch and valijson recurse
 // over the document, and a 50,000-level document would overflow the stack.
-// The shipped configs nest at most 7 levels.
+// The shipped configs and studies nest at most 9 levels.
 inline constexpr int kMaxJsonNesting = 64;
 
 // Parses a JSON file; a syntax error is a ConfigError naming line and column,

@@ -42,13 +42,24 @@ inline constexpr double kCoordinateTolerance = 1e-9;
 class RzGridError : public std::runtime_error {
  public:
   RzGridError(const std::string& file, std::size_t line, const std::string& what)
-      : std::runtime_error(file + (line > 0 ? ":" + std::to_string(line) : std::string()) + ": " + what),
-        file_(file),
-        line_(line) {}
+      : std::runtime_error(format(file, line, what)), file_(file), line_(line) {}
   const std::string& file() const { return file_; }
   std::size_t line() const { return line_; }  // 1-based; 0: the file as a whole
 
  private:
+  // "<file>:<line>: <what>" by appending: g++ 12 reports a false -Wrestrict
+  // (GCC bug 105651) for the operator+ chain once inlined with line = 0.
+  static std::string format(const std::string& file, std::size_t line, const std::string& what) {
+    std::string text = file;
+    if (line > 0) {
+      text += ':';
+      text += std::to_string(line);
+    }
+    text += ": ";
+    text += what;
+    return text;
+  }
+
   std::string file_;
   std::size_t line_;
 };
