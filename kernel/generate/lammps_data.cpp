@@ -18,6 +18,9 @@ namespace granula::kernel {
 
 namespace {
 
+// Rows reserved up front at most (more grow as they are read).
+constexpr std::size_t kMaxReserve = std::size_t{1} << 16;
+
 struct Line {
   std::string_view content;  // before any '#', trimmed
   std::string_view comment;  // after the first '#', trimmed
@@ -169,10 +172,14 @@ class LammpsParser {
                                  "atom style {}",
                                  text::quote(keyword.comment)));
     }
-    out_.particles.reserve(atoms_);
-    out_.type.reserve(atoms_);
-    out_.density.reserve(atoms_);
-    index_of_.reserve(atoms_);
+    // The header's count is only a claim until the rows are there: reserving
+    // it whole let a count like 42949672963 allocate hundreds of GB before
+    // the missing rows were noticed (found by tests/fuzz, lammps_data).
+    const std::size_t reserve = std::min<std::size_t>(atoms_, kMaxReserve);
+    out_.particles.reserve(reserve);
+    out_.type.reserve(reserve);
+    out_.density.reserve(reserve);
+    index_of_.reserve(reserve);
     for (std::size_t i = 0; i < atoms_; ++i) {
       const auto t = row("Atoms", keyword_line, i, atoms_);
       if (t.size() != 7 && t.size() != 10) {
