@@ -216,12 +216,11 @@ void check_particle_entry(const EntryContext& c, std::size_t entry, const Partic
 }
 
 void check_scene(const LoadedConfig& config, Simulation& sim, const std::vector<ParticleOrigin>& origins) {
+  // A scene without particle entries is built to start empty (a gas field
+  // sampled, walls moved, a source); only a particle file that turns out
+  // empty is a mistake (check_particle_entry).
   const std::size_t n = sim.store().size();
   const bool source = has_role(sim, kRoleSource);
-  if (n == 0 && !source)
-    refuse(config, "/particles",
-           "the scene has no particles and no source plugin in the pipeline inserts any: nothing would move; "
-           "expected a fill, a particle file or a source plugin");
   const bool contact_law = has_role(sim, kRolePairForce);
   if (!contact_law && (n >= 2 || source) && config.doc.at("run").at("require_contact_law").get<bool>()) {
     refuse(config, "/pipeline",

@@ -6,7 +6,6 @@
 //   - a particle entry with particles outside the domain (named, not dropped),
 //     with a mass or moment of inertia that is zero or not finite, or a
 //     particle file with no particle in a scene no source plugin fills;
-//   - a scene with no particle and no source plugin;
 //   - particles that can meet (two or more, or a source plugin) and no contact
 //     law: no plugin with the pair-force role (/run/require_contact_law);
 //   - pairs, or particles and walls, overlapping at the start by more than

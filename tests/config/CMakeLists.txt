@@ -6,7 +6,7 @@ granula_add_plugin(test_contact SOURCES test_contact_plugin.cpp SCHEMA test_cont
 
 granula_add_test(config_tests
   SOURCES test_load_config.cpp test_messages.cpp test_overrides.cpp test_json_file.cpp
-          test_suggest.cpp test_schema_table.cpp test_cli.cpp
+          test_suggest.cpp test_schema_table.cpp test_cli.cpp test_hardening.cpp
   LABELS config)
 target_compile_definitions(config_tests PRIVATE CONFIG_TEST_PLUGIN_DIR="${GRANULA_PLUGIN_OUTPUT_DIR}")
 add_dependencies(config_tests test_contact)

@@ -19,6 +19,8 @@ TEST(SourcesAndSinks, InsertAndDeleteBetweenSteps) {
   doc["domain"] = {{"min", {-0.1, -0.1, -0.1}}, {"max", {0.1, 0.1, 0.1}}};
   doc["pipeline"] = json::array({{{"plugin", "test.source_sink"},
                                   {"params", {{"every", 100}, {"position", {0, 0, 0.05}}, {"sink_z", 0.0395}}}}});
+  // One line of particles at one speed, 1 mm apart: they never meet.
+  doc["run"] = {{"require_contact_law", false}};
   granula::kernel::PluginRegistry registry({GRANULA_TEST_PLUGIN_DIR, TEST_SOURCE_SINK_DIR});
   const auto config = granula::kernel::load_config_json(doc, "<test>", dir, {}, registry);
   granula::kernel::SceneOptions options;

@@ -204,8 +204,6 @@ const Refusal kRefusals[] = {
      },
      {"/particles/0: the particle CSV file ", "empty.csv holds no particles",
       "no source plugin in the pipeline inserts any"}},
-    {"no_particles", [](json& s, const fs::path&) { s["particles"] = json::array(); },
-     {"/particles: the scene has no particles and no source plugin"}},
     {"zero_mass",
      [](json& s, const fs::path& d) {
        write_text(d / "dust.csv", "x,y,z,radius\n0.03,0.03,0.05,1e-120\n");
@@ -355,6 +353,10 @@ TEST(SetupAccepted, LegitimateNeighboursOfTheRefusals) {
   ok("empty_with_a_source", s, plugin_path(TEST_SETUP_ERROR_DIR));
   s["particles"] = json::array();
   ok("no_entries_with_a_source", s, plugin_path(TEST_SETUP_ERROR_DIR));
+  // No particle entry at all: built to start empty (walls, a gas field).
+  s = small_scene();
+  s["particles"] = json::array();
+  ok("no_entries", s);
   // 4 % overlap: within the default 5 %; 9.5 % with the limit raised.
   s = small_scene();
   write_text(dir / "pair4.csv", "x,y,z\n0.03,0.03,0.01\n0.034116,0.03,0.01\n");

@@ -293,3 +293,43 @@ TEST(StabilityGuard, ParticleLeavingWithMoreEnergyThanTheSceneHadTrips) {
   EXPECT_NE(std::string(error->what()).find("left the domain"), std::string::npos) << error->what();
   EXPECT_EQ(sim->store().size(), 1u) << "kept in the failing state";
 }
+
+TEST(StabilityGuard, TurnedOffItsFloorStillStopsNanAndParticlesLostAtOnce) {
+  // enabled = false leaves the floor (issue 11, item 4): a NaN force ...
+  const auto dir = granula::test::scratch_dir("floor_nan");
+  const double v = 1.0;
+  json doc = impact_scene(dir, 0.73, v, contact_time(v) / 100.0);
+  doc["pipeline"].push_back({{"plugin", "test.bad_force"}, {"name", "bad"}, {"params", {{"from_step", 2}}}});
+  doc["run"] = {{"stability_guard", {{"enabled", false}}}};
+  granula::kernel::PluginRegistry registry({GRANULA_TEST_PLUGIN_DIR, TEST_BAD_FORCE_DIR});
+  granula::kernel::SceneOptions options;
+  options.threads = 1;
+  options.progress = false;
+  auto sim = granula::kernel::build_scene(granula::kernel::load_config_json(doc, "<test>", dir, {}, registry),
+                                          registry, options);
+  EXPECT_FALSE(sim->stability_guard().energy_active);
+  const auto error = run(*sim);
+  ASSERT_TRUE(error.has_value()) << "a NaN state must stop the run with the guard off too";
+  EXPECT_EQ(error->failure().check, "non_finite") << error->what();
+  ASSERT_EQ(error->failure().particles.size(), 1u);
+  const std::string message = error->what();
+  EXPECT_NE(message.find("non_finite at step " + std::to_string(error->failure().step)), std::string::npos) << message;
+  EXPECT_NE(message.find("particle " + std::to_string(error->failure().particles[0]) + " has a non-finite"),
+            std::string::npos)
+      << message;
+
+  // ... and ten pellets leaving at once.
+  const auto dir2 = granula::test::scratch_dir("floor_lost");
+  std::vector<granula::test::Particle> ps;
+  for (int k = 0; k < 10; ++k) ps.push_back({{0.097, -0.05 + 0.01 * k, 0}, {1.0, 0, 0}, {}, kRadius});
+  granula::test::write_particles_csv(dir2 / "p.csv", ps);
+  json lost = granula::test::pellet_scene(1e-5, 1000);
+  lost["particles"] = json::array({{{"type", "csv"}, {"file", "p.csv"}, {"species", "p"}}});
+  lost["pipeline"] = json::array({contact_law(0.73)});
+  lost["run"] = {{"stability_guard", {{"enabled", false}}}};
+  auto gone = granula::test::build(lost, dir2);
+  const auto lost_error = run(*gone);
+  ASSERT_TRUE(lost_error.has_value()) << "losing every particle at once must stop the run with the guard off too";
+  EXPECT_EQ(lost_error->failure().check, "particles_lost");
+  EXPECT_NE(std::string(lost_error->what()).find("10 of 10 particles"), std::string::npos) << lost_error->what();
+}

@@ -275,6 +275,7 @@ TEST(BodyDrag, ActsOnTheListedSpeciesOnlyAndReportsTheMeanForce) {
   json d = drag();
   d["params"]["species"] = {"a"};
   doc["pipeline"] = json::array({gas_uniform({1.0, 0.0, 0.0}, {}, kAirDensity, kAirViscosity), d});
+  doc["run"] = {{"require_contact_law", false}};  // 5 cm apart for 10 steps: they never meet
   auto sim = granula::test::build(doc, dir);
   while (sim->step_index() < 10) sim->step();
   const auto& s = sim->store();

@@ -114,6 +114,7 @@ TEST(GasRzGrid, DrivesBodyDragThroughTheKernelLoop) {
   doc["pipeline"] =
       json::array({{{"plugin", "gas.rz_grid"}, {"name", "air"}, {"params", {{"file", file.string()}}}},
                    {{"plugin", "body.drag"}, {"params", {{"gas", "air"}, {"pressure_gradient", false}}}}});
+  doc["run"] = {{"require_contact_law", false}};  // two pellets 0.5 m apart for one step
   auto sim = granula::test::build(doc, dir);
   EXPECT_EQ(granula::test::observable(*sim, "gas_samples_clamped"), 1.0);
   sim->step();
