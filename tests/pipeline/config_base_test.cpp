@@ -40,7 +40,7 @@ TEST(ConfigBase, MergesKeysThenAppliesThePatch) {
              {"time", {{"steps", 25}}},  // merged into the base's time: dt stays
              {"patch", json::array({{{"op", "replace"}, {"path", "/pipeline/0/params/g"}, {"value", {0, 0, -1.62}}},
                                     {{"op", "add"}, {"path", "/pipeline/-"},
-                                     {"value", {{"plugin", "body.gravity"}, {"name", "extra"}, {"params", json::object()}}}}})}});
+                                     {"value", {{"plugin", "writer.csv"}, {"name", "extra"}, {"params", json::object()}}}}})}});
   const auto c = granula::kernel::load_config(dir / "case.json", {}, granula::test::registry());
   EXPECT_EQ(c.doc["time"]["steps"], 25);
   EXPECT_EQ(c.doc["time"]["dt"], 1e-4);

@@ -18,6 +18,9 @@
 
 #include <nlohmann/json.hpp>
 
+#include "io/run_folder.hpp"
+#include "sim/output_claims.hpp"
+
 namespace fs = std::filesystem;
 using nlohmann::json;
 
@@ -420,3 +423,28 @@ TEST(SetupFloor, WithTheGuardOffANanOrAMassLossStillFails) {
 }
 
 }  // namespace
+
+// The declarations' matching (kernel/sim/output_claims.cpp), and its list of
+// the kernel's names against the run folder's (kernel/io/run_folder.cpp).
+TEST(OutputClaims, PatternsFoldersAndTheKernelsNames) {
+  using granula::kernel::output_claims_collide;
+  EXPECT_TRUE(output_claims_collide("a.csv", "a.csv"));
+  EXPECT_FALSE(output_claims_collide("a.csv", "b.csv"));
+  EXPECT_TRUE(output_claims_collide("csv/particles_*.csv", "csv/particles_000001.csv"));
+  EXPECT_TRUE(output_claims_collide("csv/particles_*.csv", "csv/*_000001.csv"));
+  EXPECT_FALSE(output_claims_collide("csv/particles_*.csv", "csv/particles_*.csv.tmp"));
+  EXPECT_FALSE(output_claims_collide("csv/particles_*.csv", "vtk/particles_*.vtp"));
+  EXPECT_FALSE(output_claims_collide("*.csv", "csv/x.csv")) << "'*' does not cross a '/'";
+  EXPECT_TRUE(output_claims_collide("checkpoints/", "checkpoints/a/b.csv")) << "a folder claims what is under it";
+  EXPECT_TRUE(output_claims_collide("checkpoints", "checkpoints/")) << "a file where a folder must be";
+  EXPECT_TRUE(output_claims_collide("vtk", "vtk/particles_*.vtp"));
+  EXPECT_TRUE(output_claims_collide("vtk/", "vtk/particles_*.vtp")) << "a folder claim covers every file in it";
+  EXPECT_FALSE(output_claims_collide("vtk/a.vtp", "vtk/b.csv")) << "files may share a folder";
+  EXPECT_TRUE(output_claims_collide("*", "summary.json"));
+  std::vector<std::string> mine;
+  for (std::string name : granula::kernel::kernel_output_files()) {
+    if (!name.empty() && name.back() == '/') name.pop_back();
+    mine.push_back(name);
+  }
+  EXPECT_EQ(mine, granula::kernel::kernel_output_names());
+}

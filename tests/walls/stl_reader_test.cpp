@@ -127,7 +127,7 @@ TEST(StlReader, ErrorsNameFileAndPlace) {
     s.replace(s.find(from), from.size(), to);
     return s;
   };
-  expect_error(dir / "missing.stl", {"missing.stl", "not found"});
+  expect_error(dir / "missing.stl", {"missing.stl", "no such file (expected an STL file)"});
   write_text(dir / "empty.stl", "");
   expect_error(dir / "empty.stl", {"empty.stl", "empty"});
 

@@ -72,6 +72,7 @@ TEST(LiquidBridges, FormsBelowTheFilmSumAndRupturesAtTheLianDistance) {
   json doc = granula::test::pellet_scene(dt, 100000);
   doc["particles"] = json::array({{{"type", "csv"}, {"file", "p.csv"}, {"species", "p"}}});
   doc["pipeline"] = json::array({bridges(0.0)});
+  doc["run"]["require_contact_law"] = false;  // the bridge process alone, no contact law
   auto sim = granula::test::build(doc, dir);
   ASSERT_EQ(liquid_of(*sim, 0), v_i);  // from the CSV column
   // Approach: no bridge while gap >= reach; one from the first step below it.
@@ -136,6 +137,7 @@ TEST(LiquidBridges, SeveralBridgesShareAParticlesLiquidWithoutCountingItTwice) {
   json doc = granula::test::pellet_scene(1e-6, 10);
   doc["particles"] = json::array({{{"type", "csv"}, {"file", "p.csv"}, {"species", "p"}}});
   doc["pipeline"] = json::array({bridges(0.0)});
+  doc["run"]["require_contact_law"] = false;  // the bridge process alone, no contact law
   auto sim = granula::test::build(doc, dir);
   sim->step();
   EXPECT_EQ(observable(*sim, "n_bridges"), 2.0);
@@ -287,6 +289,7 @@ json separating_pair(const std::filesystem::path& dir, const json& params) {
   doc["liquids"] = lt::liquids_with_water();
   doc["particles"] = json::array({{{"type", "csv"}, {"file", "p.csv"}, {"species", "p"}}});
   doc["pipeline"] = json::array({{{"plugin", "liquid.bridges"}, {"params", params}}});
+  doc["run"]["require_contact_law"] = false;  // the bridge process alone, no contact law
   return doc;
 }
 
@@ -335,6 +338,7 @@ TEST(LiquidBridges, NegativeLiquidFromTheParticleFileIsRefused) {
   json doc = granula::test::pellet_scene(1e-6, 10);
   doc["particles"] = json::array({{{"type", "csv"}, {"file", "p.csv"}, {"species", "p"}}});
   doc["pipeline"] = json::array({bridges(0.0)});
+  doc["run"]["require_contact_law"] = false;  // the bridge process alone, no contact law
   try {
     granula::test::build(doc, dir);
     ADD_FAILURE() << "accepted a negative liquid volume";
