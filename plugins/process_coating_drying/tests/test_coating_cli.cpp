@@ -53,6 +53,7 @@ json wet_scene() {
     "output": { "interval": 1e-2 },
     "materials": [ { "name": "m", "density": 2922 } ],
     "species": [ { "name": "p", "material": "m", "radius": 2.1e-3 } ],
+    "run": { "require_contact_law": false },
     "walls": [],
     "particles": [ { "type": "fill", "species": "p", "count": 8, "arrangement": "lattice",
                      "region": { "type": "box", "min": [-0.02, -0.02, -0.02], "max": [0.02, 0.02, 0.02] } } ],

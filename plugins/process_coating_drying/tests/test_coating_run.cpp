@@ -236,6 +236,7 @@ TEST(CoatingRun, ParticlesInsertedLaterGetTheirInitialVolumeAndDry) {
   doc["pipeline"] = json::array({bridges(v0), drying(kRate, 0.4),
                                  {{"plugin", "test.source_sink"},
                                   {"params", {{"every", 10}, {"position", {0.05, 0.0, 0.05}}, {"sink_z", -0.09}}}}});
+  doc["run"]["require_contact_law"] = false;  // drying only: no contact law
   auto sim = build_with_test_source(doc, dir);
   while (sim->step_index() < 45) sim->step();
   const auto& store = sim->store();
@@ -269,6 +270,7 @@ TEST(CoatingRun, BridgeLiquidDoesNotDryAndLeavesTheMass) {
   doc["materials"] = json::array({{{"name", "pellet"}, {"density", kRhoP}}});
   doc["particles"] = json::array({{{"type", "csv"}, {"file", "p.csv"}, {"species", "p"}}});
   doc["pipeline"] = json::array({bridges(v0), drying(kRate, 0.4)});
+  doc["run"]["require_contact_law"] = false;  // drying only: no contact law
   auto sim = granula::test::build(doc, dir);
   for (int k = 0; k < 50; ++k) {
     sim->step();
