@@ -77,6 +77,7 @@ std::vector<double> expected_h0(granula::kernel::Simulation& sim) {
 TEST(FilmDistribution, KnownVolumesGiveEq13AndACdfRisingToOne) {
   const auto dir = granula::test::scratch_dir("known");
   json doc = scene(dir, 20);
+  doc["run"]["require_contact_law"] = false;  // the sensor alone: particles meant not to interact
   doc["pipeline"] = json::array({kBridges, film_sensor({{"times", {0.0}}})});
   auto sim = granula::test::build(doc, dir);
   const std::vector<double> h = expected_h0(*sim);
@@ -109,6 +110,7 @@ TEST(FilmDistribution, EachTimeIsSampledAtTheFirstOutputTimeAtOrAfterIt) {
   // run, finish()); 1 s (never reached).
   const auto dir = granula::test::scratch_dir("times");
   json doc = scene(dir, 65);
+  doc["run"]["require_contact_law"] = false;  // the sensor alone: particles meant not to interact
   doc["pipeline"] = json::array(
       {kBridges,
        {{"plugin", "process.coating_drying"},
@@ -151,6 +153,7 @@ TEST(FilmDistribution, EachTimeIsSampledAtTheFirstOutputTimeAtOrAfterIt) {
 TEST(FilmDistribution, WithoutLiquidBridgesTheFieldIsMissing) {
   const auto dir = granula::test::scratch_dir("no_liquid");
   json doc = scene(dir, 10);
+  doc["run"]["require_contact_law"] = false;  // the sensor alone: particles meant not to interact
   doc["pipeline"] = json::array({film_sensor({{"times", {0.0}}})});
   try {
     granula::test::build(doc, dir);

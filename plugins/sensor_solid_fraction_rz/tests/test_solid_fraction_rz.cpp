@@ -118,6 +118,7 @@ TEST(SolidFractionRz, LatticeAtRestGivesTheExactCellFractions) {
   for (const std::string assignment : {"centre", "subsample"}) {
     const auto dir = granula::test::scratch_dir(assignment);
     json doc = scene(dir, lattice(), 1e-4, 60);
+    doc["run"]["require_contact_law"] = false;  // the sensor alone: particles meant not to interact
     doc["pipeline"] = json::array({rz_sensor(lattice_grid(assignment))});
     auto sim = granula::test::build(doc, dir);
     run_outputs(*sim, 60, 10);  // outputs at 0, 1, ..., 6 ms; the window keeps 1 to 4 ms
@@ -151,6 +152,7 @@ TEST(SolidFractionRz, SubsamplingSplitsASphereOnALayerBoundaryInHalves) {
   for (const std::string assignment : {"centre", "subsample"}) {
     const auto dir = granula::test::scratch_dir(assignment);
     json doc = scene(dir, one, 1e-4, 10);
+    doc["run"]["require_contact_law"] = false;  // the sensor alone: particles meant not to interact
     doc["pipeline"] = json::array({rz_sensor(lattice_grid(assignment))});
     doc["pipeline"][0]["params"]["start"] = 0.0;
     auto sim = granula::test::build(doc, dir);
@@ -190,6 +192,7 @@ TEST(SolidFractionRz, UniformRandomFillGivesTheMeanFractionWithinItsSamplingErro
   for (const std::string assignment : {"centre", "subsample"}) {
     const auto dir = granula::test::scratch_dir(assignment);
     json doc = scene(dir, ps, 1e-4, 10);
+    doc["run"]["require_contact_law"] = false;  // the sensor alone: particles meant not to interact
     doc["pipeline"] = json::array({rz_sensor(
         {{"r_max", r_max}, {"z_min", 0.0}, {"z_max", z_max}, {"nr", nr}, {"nz", nz}, {"assignment", assignment}})});
     auto sim = granula::test::build(doc, dir);
@@ -238,6 +241,7 @@ TEST(SolidFractionRz, OnlyOutputTimesInTheWindowCount) {
   // window closes.
   const auto dir = granula::test::scratch_dir("window");
   json doc = scene(dir, {{{0, 0, 0.0025}, {0, 0, 1.0}, {}, kRadius}}, 1e-4, 200);
+  doc["run"]["require_contact_law"] = false;  // the sensor alone: particles meant not to interact
   doc["pipeline"] = json::array({rz_sensor(
       {{"r_max", 0.01}, {"z_min", 0.0}, {"z_max", 0.02}, {"nr", 1}, {"nz", 4}, {"start", 0.004}, {"stop", 0.016}})});
   auto sim = granula::test::build(doc, dir);

@@ -73,6 +73,7 @@ TEST(SpeedHistogram, PrescribedSpeedsLandInTheirBinsThroughAWholeRun) {
   granula::test::write_particles_csv(dir / "p.csv", ps);
   json doc = free_scene(1e-4, 400, 0.01);
   doc["particles"] = json::array({{{"type", "csv"}, {"file", "p.csv"}, {"species", "p"}}});
+  doc["run"]["require_contact_law"] = false;  // the sensor alone: particles meant not to interact
   doc["pipeline"] = json::array({histogram({{"bins", 10}, {"max_speed", 1.0}, {"start", 0.01}, {"stop", 0.03}})});
   const auto config = granula::kernel::load_config_json(doc, "<test>", dir, {}, granula::test::registry());
   granula::kernel::RunOptions options;
@@ -121,6 +122,7 @@ TEST(SpeedHistogram, OnlyOutputTimesInTheWindowCountAndTheFileAppearsWhenItClose
                                      {{{0, 0, 0.05}, {}, {}, kRadius}, {{0.02, 0, 0.05}, {}, {}, kRadius}});
   json doc = free_scene(1e-4, 500, 0.01);
   doc["particles"] = json::array({{{"type", "csv"}, {"file", "p.csv"}, {"species", "p"}}});
+  doc["run"]["require_contact_law"] = false;  // the sensor alone: particles meant not to interact
   doc["pipeline"] = json::array({{{"plugin", "body.gravity"}, {"params", {{"g", {0, 0, -9.81}}}}},
                                  histogram({{"bins", 20}, {"max_speed", 0.49}, {"start", 0.015}, {"stop", 0.035}})});
   auto sim = granula::test::build(doc, dir);
@@ -153,6 +155,7 @@ TEST(SpeedHistogram, ExplicitEdgesWithAnUnderflowRow) {
                                                      {{0.04, 0, 0}, {0.0, 0.7, 0}, {}, kRadius}});
   json doc = free_scene(1e-4, 10, 1e-3);
   doc["particles"] = json::array({{{"type", "csv"}, {"file", "p.csv"}, {"species", "p"}}});
+  doc["run"]["require_contact_law"] = false;  // the sensor alone: particles meant not to interact
   doc["pipeline"] = json::array({histogram({{"edges", {0.2, 0.5, 1.0}}, {"file", "speeds/h.csv"}})});
   auto sim = granula::test::build(doc, dir);
   sim->write_outputs(0, false);
