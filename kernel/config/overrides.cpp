@@ -25,7 +25,17 @@ json parse_value(const std::string& text) {
   try {
     return parse_json_value(text);
   } catch (const json::parse_error&) {
-    return json(text);  // not JSON: the text itself, so --set /output/dir=out2 needs no quotes
+    // Not JSON: the text itself, so --set /output/dir=out2 needs no quotes.
+    // It must be UTF-8 like every JSON string: otherwise writing
+    // resolved_config.json threw nlohmann's raw type_error 316 (found by
+    // tests/fuzz, config_loader).
+    json value(text);
+    try {
+      (void)value.dump();
+    } catch (const json::type_error&) {
+      throw std::invalid_argument("the value is neither JSON nor UTF-8 text");
+    }
+    return value;
   }
 }
 

@@ -15,11 +15,14 @@
 // as "base.json" or "case_II_water_quick.json" resolves to a shipped config
 // (bases are read, never written).
 //
+// Documents nested deeper than kMaxJsonNesting are the kernel's to refuse
+// (issue 11 item 6; a 50,000-level one used to overflow the stack in the
+// schema resolver): no depth filter here, so the fuzzer checks that limit too.
+//
 // A load either returns a resolved config or refuses it with a ConfigError
 // listing its problems; an override that is not /pointer=value is a usage
 // error (std::invalid_argument, as the CLI reports it). Anything else
 // escaping is a finding (fuzz_support.hpp).
-#include <algorithm>
 #include <cstddef>
 #include <cstdint>
 #include <filesystem>
@@ -37,32 +40,6 @@ using namespace granula::kernel;
 
 namespace {
 
-// Temporary, in this harness only: a document nested deeper than this is
-// skipped. The schema resolver recurses once per level and a document of
-// ~50,000 levels overflows the stack (issue 11, item 6); the kernel's own
-// depth limit is being added in kernel/config. Until it is, this keeps the
-// fuzzer from re-finding that one known crash instead of looking for others.
-constexpr int kHarnessMaxDepth = 200;
-
-int nesting_depth(std::string_view text) {
-  int depth = 0, deepest = 0;
-  bool in_string = false;
-  for (std::size_t k = 0; k < text.size(); ++k) {
-    const char ch = text[k];
-    if (in_string) {
-      if (ch == '\\') ++k;
-      else if (ch == '"') in_string = false;
-    } else if (ch == '"') {
-      in_string = true;
-    } else if (ch == '[' || ch == '{') {
-      deepest = std::max(deepest, ++depth);
-    } else if (ch == ']' || ch == '}') {
-      --depth;
-    }
-  }
-  return deepest;
-}
-
 PluginRegistry& registry() {
   static PluginRegistry r({std::filesystem::path(GRANULA_FUZZ_PLUGIN_DIR)});
   return r;
@@ -79,9 +56,6 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     set_lines.emplace_back(input.substr(kSet.size(), end == std::string_view::npos ? end : end - kSet.size()));
     input = end == std::string_view::npos ? std::string_view() : input.substr(end + 1);
   }
-  if (nesting_depth(input) > kHarnessMaxDepth) return 0;
-  for (const auto& line : set_lines)
-    if (nesting_depth(line) > kHarnessMaxDepth) return 0;  // a --set value is parsed as JSON too
 
   std::vector<ConfigOverride> overrides;
   for (const auto& line : set_lines) {
