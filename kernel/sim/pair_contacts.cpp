@@ -184,9 +184,13 @@ PairBatch PairContacts::batch(NeighborList& list) {
   {
     const auto t = static_cast<std::size_t>(omp_get_thread_num());
     const std::size_t begin = pair_begin_[t], count = pair_begin_[t + 1] - begin;
-    std::memset(static_cast<void*>(f_.data() + begin), 0, count * sizeof(Vec3));
-    std::memset(static_cast<void*>(ti_.data() + begin), 0, count * sizeof(Vec3));
-    std::memset(static_cast<void*>(tj_.data() + begin), 0, count * sizeof(Vec3));
+    // Not with no pairs: the columns may then be empty, and memset of a null
+    // pointer is undefined even for 0 bytes (UBSan, scripts/test_sanitizers.sh).
+    if (count > 0) {
+      std::memset(static_cast<void*>(f_.data() + begin), 0, count * sizeof(Vec3));
+      std::memset(static_cast<void*>(ti_.data() + begin), 0, count * sizeof(Vec3));
+      std::memset(static_cast<void*>(tj_.data() + begin), 0, count * sizeof(Vec3));
+    }
   }
   PairBatch b;
   b.size = m;
