@@ -14,6 +14,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "support/granula_cli.hpp"
+
 namespace fs = std::filesystem;
 using nlohmann::json;
 
@@ -21,12 +23,7 @@ namespace {
 
 constexpr double kSurfaceTension = 0.07575, kViscosity = 1.01e-3;  // the paper's water
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using ::granula::test::slurp;
 
 // A 5 x 5 square of pellets resting on a plane, neighbours touching, with the
 // liquid models loaded; `film` is the liquid each pellet starts with (0: a dry
@@ -64,19 +61,16 @@ struct RunResult {
 };
 
 RunResult run(const std::string& name, const json& doc) {
-  const fs::path dir = fs::path(GRANULA_TEST_BINARY_DIR) / "scratch" / ("accounting_" + name);
-  fs::remove_all(dir);
-  fs::create_directories(dir);
+  const fs::path dir = ::granula::test::scratch_dir("accounting_", name);
   std::ofstream(dir / "scene.json") << doc.dump(2);
   std::ofstream square(dir / "square.csv");
   square << "x,y,z\n";
   for (int a = 0; a < 5; ++a)
     for (int b = 0; b < 5; ++b) square << (a - 2) * 4.2e-3 << "," << (b - 2) * 4.2e-3 << "," << 2.1e-3 << "\n";
   square.close();
-  const std::string cmd = std::string(GRANULA_EXECUTABLE) + " run " + (dir / "scene.json").string() + " --out " +
-                          (dir / "out").string() + " --threads 1 --quiet 2>" + (dir / "stderr").string();
-  const int status = std::system(cmd.c_str());
-  RunResult r{WEXITSTATUS(status), slurp(dir / "stderr"), json(), dir / "out"};
+  const auto cli = ::granula::test::run_granula(
+      "run " + (dir / "scene.json").string() + " --out " + (dir / "out").string() + " --threads 1 --quiet", dir);
+  RunResult r{cli.exit_code, cli.err, json(), dir / "out"};
   if (fs::exists(dir / "out" / "summary.json")) r.summary = json::parse(slurp(dir / "out" / "summary.json"));
   return r;
 }

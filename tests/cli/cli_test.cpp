@@ -12,36 +12,19 @@
 
 #include <nlohmann/json.hpp>
 
+#include "support/granula_cli.hpp"
+
 namespace fs = std::filesystem;
 using nlohmann::json;
 
 namespace {
 
-struct Result {
-  int exit_code;
-  std::string out, err;
-};
+using Result = ::granula::test::CliResult;
+using ::granula::test::slurp;
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+fs::path scratch(const std::string& name) { return ::granula::test::scratch_dir("cli_", name); }
 
-fs::path scratch(const std::string& name) {
-  const fs::path dir = fs::path(GRANULA_TEST_BINARY_DIR) / "scratch" / ("cli_" + name);
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
-
-Result granula(const std::string& args, const fs::path& dir) {
-  const std::string cmd = std::string(GRANULA_EXECUTABLE) + " " + args + " >" + (dir / "stdout").string() + " 2>" +
-                          (dir / "stderr").string();
-  const int status = std::system(cmd.c_str());
-  return {WEXITSTATUS(status), slurp(dir / "stdout"), slurp(dir / "stderr")};
-}
+Result run_cli(const std::string& args, const fs::path& dir) { return ::granula::test::run_granula(args, dir); }
 
 // A small valid scene: a few particles dropped on a plane.
 json small_scene() {
@@ -70,7 +53,7 @@ std::string first_line(const std::string& text) { return text.substr(0, text.fin
 
 TEST(Cli, DefaultSceneWritesTheRunOutputContract) {
   const fs::path dir = scratch("default");
-  const Result r = granula("run --out " + (dir / "out").string() + " --set /time/duration=0.002 --quiet", dir);
+  const Result r = run_cli("run --out " + (dir / "out").string() + " --set /time/duration=0.002 --quiet", dir);
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const fs::path out = dir / "out";
   for (const char* f : {"resolved_config.json", "summary.json", "timeseries.csv", "contacts.csv", "particles_final.csv"})
@@ -95,7 +78,7 @@ TEST(Cli, DefaultSceneWritesTheRunOutputContract) {
 TEST(Cli, CheckAcceptsAValidConfig) {
   const fs::path dir = scratch("check_ok");
   write_json(dir / "scene.json", small_scene());
-  const Result r = granula("check " + (dir / "scene.json").string(), dir);
+  const Result r = run_cli("check " + (dir / "scene.json").string(), dir);
   EXPECT_EQ(r.exit_code, 0) << r.err;
 }
 
@@ -122,7 +105,7 @@ TEST_P(CliRefuses, BadInputGetsAClearErrorAndNoOutput) {
     scene["walls"].push_back({{"name", "plate"}, {"type", "mesh"}, {"file", "broken.stl"}, {"material", "m"}});
   }
   write_json(dir / "scene.json", scene);
-  const Result r = granula("run " + (dir / "scene.json").string() + " --out " + (dir / "out").string(), dir);
+  const Result r = run_cli("run " + (dir / "scene.json").string() + " --out " + (dir / "out").string(), dir);
   EXPECT_NE(r.exit_code, 0);
   EXPECT_NE(r.err.find(c.pointer), std::string::npos) << r.err;
   EXPECT_NE(r.err.find(c.fragment), std::string::npos) << r.err;
@@ -147,7 +130,7 @@ TEST(Cli, PluginBuiltForAnotherAbiIsRefusedBeforeLoading) {
   json scene = small_scene();
   scene["pipeline"].push_back({{"plugin", "test.old"}});
   write_json(dir / "scene.json", scene);
-  const Result r = granula("run " + (dir / "scene.json").string() + " --out " + (dir / "out").string() +
+  const Result r = run_cli("run " + (dir / "scene.json").string() + " --out " + (dir / "out").string() +
                                " --plugin-path " + (dir / "plugins").string(),
                            dir);
   EXPECT_NE(r.exit_code, 0);
@@ -159,7 +142,7 @@ TEST(Cli, PluginBuiltForAnotherAbiIsRefusedBeforeLoading) {
 
 TEST(Cli, PluginsListsTheInTreePlugins) {
   const fs::path dir = scratch("plugins");
-  const Result r = granula("plugins --json", dir);
+  const Result r = run_cli("plugins --json", dir);
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const json list = json::parse(r.out);
   std::vector<std::string> ids;

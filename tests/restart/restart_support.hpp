@@ -23,6 +23,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "support/granula_cli.hpp"
 #include "support/wet_pour.hpp"
 
 extern char** environ;
@@ -32,34 +33,19 @@ namespace granula::restart_test {
 namespace fs = std::filesystem;
 using nlohmann::json;
 
-inline std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using ::granula::test::slurp;
 
+// An empty folder named after the running test and `name`.
 inline fs::path scratch(const std::string& name) {
   const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-  const fs::path dir = fs::path(GRANULA_TEST_BINARY_DIR) / "scratch" / (std::string(info->name()) + "_" + name);
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
+  return ::granula::test::scratch_dir(std::string(info->name()) + "_", name);
 }
 
-struct Result {
-  int exit_code = -1;
-  std::string err;
-};
+using Result = ::granula::test::CliResult;
 
-// Runs `granula ARGS` in dir (env: extra "NAME=value " assignments before it).
+// Runs `granula ARGS` in dir (env: extra "NAME=value" assignments for it).
 inline Result run_granula(const std::string& args, const fs::path& dir, const std::string& env = "") {
-  static int count = 0;
-  const fs::path err = dir / ("stderr_" + std::to_string(count++));
-  const std::string cmd = "cd " + dir.string() + " && " + env + " " + std::string(GRANULA_EXECUTABLE) + " " + args +
-                          " >/dev/null 2>" + err.string();
-  const int status = std::system(cmd.c_str());
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status), slurp(err)};
+  return ::granula::test::run_granula(args, dir, {env, true});
 }
 
 // Starts `granula ARGS` in dir as a child; stderr into dir/stderr_child.

@@ -11,6 +11,7 @@ granula_add_plugin(test_source SOURCES plugins/test_source.cpp SCHEMA plugins/te
 set(GRANULA_PLUGIN_OUTPUT_DIR "${real_plugin_dir}")
 
 granula_add_test(setup_checks_tests SOURCES setup_checks_test.cpp LABELS setup_checks)
+target_include_directories(setup_checks_tests PRIVATE "${CMAKE_SOURCE_DIR}/tests")
 target_compile_definitions(setup_checks_tests PRIVATE
   TEST_SETUP_ERROR_DIR="${CMAKE_CURRENT_BINARY_DIR}/test_plugins"
   TEST_BAD_FORCE_DIR="${CMAKE_BINARY_DIR}/tests/stability/test_plugins")

@@ -18,6 +18,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "support/granula_cli.hpp"
+
 #include "io/run_folder.hpp"
 #include "sim/output_claims.hpp"
 
@@ -26,30 +28,14 @@ using nlohmann::json;
 
 namespace {
 
-struct Result {
-  int exit_code;
-  std::string out, err;
-};
+using Result = ::granula::test::CliResult;
+using ::granula::test::slurp;
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+fs::path scratch(const std::string& name) { return ::granula::test::scratch_dir("setup_checks_", name); }
 
-fs::path scratch(const std::string& name) {
-  const fs::path dir = fs::path(GRANULA_TEST_BINARY_DIR) / "scratch" / ("setup_checks_" + name);
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
-
-Result granula(const std::string& args, const fs::path& dir) {
-  const std::string cmd = "env -u GRANULA_PLUGIN_PATH " + std::string(GRANULA_EXECUTABLE) + " " + args + " >" +
-                          (dir / "stdout").string() + " 2>" + (dir / "stderr").string();
-  const int status = std::system(cmd.c_str());
-  return {WEXITSTATUS(status), slurp(dir / "stdout"), slurp(dir / "stderr")};
+// GRANULA_PLUGIN_PATH unset: only the plugins the test names are found.
+Result run_cli(const std::string& args, const fs::path& dir) {
+  return ::granula::test::run_granula(args, dir, {"-u GRANULA_PLUGIN_PATH"});
 }
 
 // 50 pellets in a lattice above a floor, falling: valid as it stands.
@@ -95,11 +81,11 @@ TEST_P(SetupRefusal, CheckAndRunRefuseItAlike) {
   json scene = small_scene();
   c.make(scene, dir);
   write_json(dir / "scene.json", scene);
-  const Result check = granula("check " + (dir / "scene.json").string() + c.extra_args, dir);
+  const Result check = run_cli("check " + (dir / "scene.json").string() + c.extra_args, dir);
   EXPECT_EQ(check.exit_code, 1) << check.err;
   EXPECT_EQ(check.out.find("ok:"), std::string::npos) << check.out;
   const Result run =
-      granula("run " + (dir / "scene.json").string() + " --quiet --out " + (dir / "out").string() + c.extra_args, dir);
+      run_cli("run " + (dir / "scene.json").string() + " --quiet --out " + (dir / "out").string() + c.extra_args, dir);
   EXPECT_EQ(run.exit_code, 1) << run.err;
   for (const Result* r : {&check, &run}) {
     EXPECT_EQ(r->err.rfind("error: ", 0), 0u) << r->err;
@@ -282,14 +268,14 @@ TEST(SetupInputs, NumberOverflowAndDeepNestingInTheFileNameTheirPointer) {
   std::string text = small_scene().dump(2);
   text.replace(text.find("2e-06"), 5, "1e400");
   write_text(dir / "scene.json", text);
-  Result r = granula("check " + (dir / "scene.json").string(), dir);
+  Result r = run_cli("check " + (dir / "scene.json").string(), dir);
   EXPECT_EQ(r.exit_code, 1);
   EXPECT_NE(r.err.find("scene.json: 1 problem\n  /time/dt: expected a number within the range of a double "
                        "(magnitude up to 1.8e308), got 1e400"),
             std::string::npos)
       << r.err;
   write_json(dir / "valid.json", small_scene());
-  r = granula("check " + (dir / "valid.json").string() + " --set /output/interval=-1e999", dir);
+  r = run_cli("check " + (dir / "valid.json").string() + " --set /output/interval=-1e999", dir);
   EXPECT_EQ(r.exit_code, 1);
   EXPECT_NE(r.err.find("/output/interval: cannot set: expected a number within the range of a double"),
             std::string::npos)
@@ -297,12 +283,12 @@ TEST(SetupInputs, NumberOverflowAndDeepNestingInTheFileNameTheirPointer) {
 
   // 50,000 levels: refused while parsing, before anything recurses (this crashed).
   write_text(dir / "deep.json", std::string(50000, '[') + std::string(50000, ']'));
-  r = granula("check " + (dir / "deep.json").string(), dir);
+  r = run_cli("check " + (dir / "deep.json").string(), dir);
   EXPECT_EQ(r.exit_code, 1) << r.err;
   EXPECT_NE(r.err.find("deep.json: 1 problem"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("nested deeper than 64 levels"), std::string::npos) << r.err;
   write_text(dir / "deep_set.json", small_scene().dump());
-  r = granula("check " + (dir / "deep_set.json").string() + " --set /description=" + std::string(100, '[') +
+  r = run_cli("check " + (dir / "deep_set.json").string() + " --set /description=" + std::string(100, '[') +
                   std::string(100, ']'),
               dir);
   EXPECT_EQ(r.exit_code, 1) << r.err;
@@ -312,19 +298,19 @@ TEST(SetupInputs, NumberOverflowAndDeepNestingInTheFileNameTheirPointer) {
 TEST(SetupInputs, AFolderOrAMissingPluginPathIsNamed) {
   const fs::path dir = scratch("folders");
   fs::create_directories(dir / "scene.json");  // a folder with a config's name
-  Result r = granula("check " + (dir / "scene.json").string(), dir);
+  Result r = run_cli("check " + (dir / "scene.json").string(), dir);
   EXPECT_EQ(r.exit_code, 1);
   EXPECT_NE(r.err.find("scene.json: 1 problem\n  is a folder, expected a JSON config file"), std::string::npos) << r.err;
   fs::remove_all(dir / "scene.json");
   write_json(dir / "scene.json", small_scene());
   for (const char* command : {"check ", "run --quiet --out out "}) {
-    r = granula(std::string(command) + (dir / "scene.json").string() + " --plugin-path " + (dir / "no_such").string(),
+    r = run_cli(std::string(command) + (dir / "scene.json").string() + " --plugin-path " + (dir / "no_such").string(),
                 dir);
     EXPECT_EQ(r.exit_code, 1) << r.err;
     EXPECT_NE(r.err.find("error: --plugin-path " + (dir / "no_such").string() + ": no such folder"), std::string::npos)
         << r.err;
   }
-  r = granula("plugins --plugin-path " + (dir / "scene.json").string(), dir);
+  r = run_cli("plugins --plugin-path " + (dir / "scene.json").string(), dir);
   EXPECT_EQ(r.exit_code, 1);
   EXPECT_NE(r.err.find("scene.json: is a file, expected a folder of plugin libraries"), std::string::npos) << r.err;
 }
@@ -334,7 +320,7 @@ TEST(SetupAccepted, LegitimateNeighboursOfTheRefusals) {
   const fs::path dir = scratch("accepted");
   const auto ok = [&](const std::string& name, const json& scene, const std::string& args = "") {
     write_json(dir / (name + ".json"), scene);
-    const Result r = granula("check " + (dir / (name + ".json")).string() + args, dir);
+    const Result r = run_cli("check " + (dir / (name + ".json")).string() + args, dir);
     EXPECT_EQ(r.exit_code, 0) << name << ": " << r.err;
     EXPECT_EQ(r.out, "ok: " + (dir / (name + ".json")).string() + "\n") << name;
   };
@@ -389,7 +375,7 @@ TEST(SetupFloor, WithTheGuardOffANanOrAMassLossStillFails) {
   write_text(dir / "pair.csv", "x,y,z\n0.03,0.03,0.01\n0.034158,0.03,0.01\n");
   s["particles"].push_back(csv_entry("pair.csv"));
   write_json(dir / "nan.json", s);
-  Result r = granula("run " + (dir / "nan.json").string() + " --quiet --out " + (dir / "nan").string() +
+  Result r = run_cli("run " + (dir / "nan.json").string() + " --quiet --out " + (dir / "nan").string() +
                          plugin_path(TEST_BAD_FORCE_DIR),
                      dir);
   EXPECT_EQ(r.exit_code, 3) << r.err;
@@ -413,7 +399,7 @@ TEST(SetupFloor, WithTheGuardOffANanOrAMassLossStillFails) {
   s["time"]["steps"] = 2000;
   s["particles"] = json::array({csv_entry("burst.csv")});
   write_json(dir / "lost.json", s);
-  r = granula("run " + (dir / "lost.json").string() + " --quiet --out " + (dir / "lost").string(), dir);
+  r = run_cli("run " + (dir / "lost.json").string() + " --quiet --out " + (dir / "lost").string(), dir);
   EXPECT_EQ(r.exit_code, 3) << r.err;
   EXPECT_NE(r.err.find("stability guard: particles_lost at step "), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("97 of 100 particles (97 %) left the domain in one removal (limit 10 %), among them particle "),

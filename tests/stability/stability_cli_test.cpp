@@ -16,36 +16,19 @@
 
 #include <nlohmann/json.hpp>
 
+#include "support/granula_cli.hpp"
+
 namespace fs = std::filesystem;
 using nlohmann::json;
 
 namespace {
 
-struct Result {
-  int exit_code;
-  std::string err;
-};
+using Result = ::granula::test::CliResult;
+using ::granula::test::slurp;
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+fs::path scratch(const std::string& name) { return ::granula::test::scratch_dir("stability_cli_", name); }
 
-fs::path scratch(const std::string& name) {
-  const fs::path dir = fs::path(GRANULA_TEST_BINARY_DIR) / "scratch" / ("stability_cli_" + name);
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
-
-Result granula(const std::string& args, const fs::path& dir) {
-  const std::string cmd = std::string(GRANULA_EXECUTABLE) + " " + args + " >" + (dir / "stdout").string() + " 2>" +
-                          (dir / "stderr").string();
-  const int status = std::system(cmd.c_str());
-  return {WEXITSTATUS(status), slurp(dir / "stderr")};
-}
+Result run_cli(const std::string& args, const fs::path& dir) { return ::granula::test::run_granula(args, dir); }
 
 std::vector<std::string> lines(const std::string& text) {
   std::vector<std::string> out;
@@ -121,7 +104,7 @@ TEST(StabilityCli, GuardTripExitsWith3AndWritesTheFailure) {
   const double dt = 3e-5;  // the Hertz contact at 5 m/s lasts 43 us: past Verlet's limit
   write_scene(dir, impact_scene(dt));
   const Result r =
-      granula("run " + (dir / "scene.json").string() + " --out " + (dir / "out").string() + " --quiet", dir);
+      run_cli("run " + (dir / "scene.json").string() + " --out " + (dir / "out").string() + " --quiet", dir);
   EXPECT_EQ(r.exit_code, 3) << r.err;
   EXPECT_NE(r.err.find("error: stability guard: "), std::string::npos) << r.err;
   const fs::path out = dir / "out";
@@ -149,7 +132,7 @@ TEST(StabilityCli, PluginErrorInTheLoopLeavesAFailedSummary) {
   json scene = impact_scene(1e-7);
   scene["pipeline"].push_back({{"plugin", "test.bad_force"}, {"params", {{"from_step", 1}, {"mode", "throw"}}}});
   write_scene(dir, scene);
-  const Result r = granula("run " + (dir / "scene.json").string() + " --out " + (dir / "out").string() +
+  const Result r = run_cli("run " + (dir / "scene.json").string() + " --out " + (dir / "out").string() +
                                " --quiet --plugin-path " + TEST_BAD_FORCE_DIR,
                            dir);
   EXPECT_EQ(r.exit_code, 1) << r.err;
