@@ -21,6 +21,7 @@
 // 3: SceneQuery (StepContext::scene), SetupContext::liquid and ::domain,
 //    ObservableSink::add.
 // 4: Plugin::state_version, save_state, restore_state (granula/state.hpp).
+//    Declarations::output_file (appended in the same number).
 #define GRANULA_ABI_VERSION 4
 
 #define GRANULA_PP_CAT_(a, b) a##b
