@@ -8,7 +8,7 @@ namespace granula::kernel {
 const std::vector<std::string>& kernel_output_names() {
   static const std::vector<std::string> names = {"resolved_config.json", "summary.json",        "timeseries.csv",
                                                  "contacts.csv",         "particles_final.csv", "particles_failed.csv",
-                                                 "checkpoints"};
+                                                 kCheckpointFolder};
   return names;
 }
 

@@ -18,6 +18,9 @@ class RunFolderError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// The folder of a run folder that holds the checkpoints (kernel/sim/checkpoints.hpp).
+inline constexpr char kCheckpointFolder[] = "checkpoints";
+
 // The names the kernel writes into a run folder (files, and the checkpoints folder).
 const std::vector<std::string>& kernel_output_names();
 

@@ -8,6 +8,7 @@
 #include <spdlog/spdlog.h>
 
 #include "granula/abi.hpp"
+#include "io/run_folder.hpp"
 #include "io/state_buffer.hpp"
 #include "sim/plugin_accounting.hpp"
 #include "sim/simulation.hpp"
@@ -66,7 +67,7 @@ std::uint64_t config_identity(const nlohmann::json& doc) {
   return checkpoint_config_hash(d.dump());
 }
 
-std::filesystem::path checkpoint_folder(const std::filesystem::path& out_dir) { return out_dir / "checkpoints"; }
+std::filesystem::path checkpoint_folder(const std::filesystem::path& out_dir) { return out_dir / kCheckpointFolder; }
 
 std::filesystem::path write_checkpoint(const std::filesystem::path& out_dir, const Simulation& sim,
                                        const RunCounters& counters, const ObservableMeans& means,

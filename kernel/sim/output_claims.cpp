@@ -4,6 +4,7 @@
 
 #include <fmt/format.h>
 
+#include "io/run_folder.hpp"
 #include "sim/run.hpp"
 
 namespace granula::kernel {
@@ -85,9 +86,13 @@ std::string pointer_of(const LoadedConfig& config, const std::string& instance, 
 }  // namespace
 
 const std::vector<std::string>& kernel_output_files() {
-  static const std::vector<std::string> files = {"resolved_config.json", "summary.json",        "timeseries.csv",
-                                                 "contacts.csv",         "particles_final.csv", "particles_failed.csv",
-                                                 "checkpoints/"};
+  // run_folder's list, the checkpoints folder marked as a folder.
+  static const std::vector<std::string> files = [] {
+    std::vector<std::string> out;
+    for (const std::string& name : kernel_output_names())
+      out.push_back(name == kCheckpointFolder ? name + "/" : name);
+    return out;
+  }();
   return files;
 }
 

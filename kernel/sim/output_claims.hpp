@@ -14,10 +14,8 @@
 
 namespace granula::kernel {
 
-// The kernel's own names in every output folder (kernel/io/run_output.hpp,
-// the checkpoints folder of kernel/sim/checkpoints.cpp), folders ending in
-// '/'; the same names as kernel_output_names() of kernel/io/run_folder.hpp
-// (tests/setup_checks holds the two lists equal).
+// The kernel's own names in every output folder: kernel_output_names() of
+// kernel/io/run_folder.hpp, with the checkpoints folder ending in '/'.
 const std::vector<std::string>& kernel_output_files();
 
 // Whether some path could be written under both declarations: the two match
