@@ -19,6 +19,7 @@ cat > "$work/scene.json" <<'JSON'
   "time": { "dt": 1e-5, "steps": 100 },
   "domain": { "min": [-1, -1, -1], "max": [1, 1, 1] },
   "output": { "interval": 5e-4 },
+  "run": { "require_contact_law": false },
   "materials": [ { "name": "m", "density": 1000 } ],
   "species": [ { "name": "p", "material": "m", "radius": 0.01 } ],
   "particles": [ { "type": "fill", "species": "p", "count": 3, "arrangement": "lattice",
