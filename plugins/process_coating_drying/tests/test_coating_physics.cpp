@@ -104,7 +104,11 @@ TEST(CoatingPhysics, RadiusIsEq28AndMassIsEq19) {
       const gc::CoatedBody b = gc::coated_body(v_ini, v_dry, v_liq, kRhoP, rho_coat, kRhoL);
       // Eq. 28 with Eq. 25, in long double.
       const long double r = std::cbrt(3.0L * ((long double)v_ini + v_dry) / (4.0L * std::numbers::pi_v<long double>));
-      EXPECT_NEAR(b.radius, (double)r, 2e-16 * (double)r);
+      // The double path rounds its cube-root argument (a few ulps, a third of
+      // which reaches the root) and cbrt itself (1 ulp): 4 machine epsilons.
+      // 2e-16 was below one ulp at this radius and failed at -O1 (the
+      // sanitizer build), where the result came out one ulp lower.
+      EXPECT_NEAR(b.radius, (double)r, 4.0 * kEps * (double)r);
       // Eq. 19: core, coating and free liquid each with their density.
       const long double m = (long double)kRhoP * v_ini + (long double)rho_coat * v_dry + (long double)kRhoL * v_liq;
       EXPECT_NEAR(b.mass, (double)m, 4e-16 * (double)m);

@@ -194,7 +194,8 @@ std::vector<T> array_values(const VtkDocument& doc, const XmlElement& array, con
   if (bytes % sizeof(T) != 0) throw std::runtime_error("block size is not a multiple of the value size");
   if (at + header_size(doc) + bytes > doc.bytes.size()) throw std::runtime_error("appended block past the end");
   out.resize(bytes / sizeof(T));
-  std::memcpy(out.data(), doc.bytes.data() + at + header_size(doc), bytes);
+  // An empty array has no storage: memcpy's pointers must not be null even for 0 bytes.
+  if (bytes > 0) std::memcpy(out.data(), doc.bytes.data() + at + header_size(doc), bytes);
   return out;
 }
 
