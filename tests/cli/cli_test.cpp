@@ -12,6 +12,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "support/falling_bed.hpp"
 #include "support/granula_cli.hpp"
 
 namespace fs = std::filesystem;
@@ -27,23 +28,7 @@ fs::path scratch(const std::string& name) { return ::granula::test::scratch_dir(
 Result run_cli(const std::string& args, const fs::path& dir) { return ::granula::test::run_granula(args, dir); }
 
 // A small valid scene: a few particles dropped on a plane.
-json small_scene() {
-  return json::parse(R"({
-    "time": { "dt": 2e-6, "steps": 200 },
-    "domain": { "min": [-0.05, -0.05, -0.01], "max": [0.05, 0.05, 0.1] },
-    "output": { "interval": 1e-4 },
-    "materials": [ { "name": "m", "density": 2922, "youngs_modulus": 1.68e9, "poisson_ratio": 0.25 } ],
-    "species": [ { "name": "p", "material": "m", "radius": 2.1e-3 } ],
-    "walls": [ { "name": "floor", "type": "plane", "point": [0, 0, 0], "normal": [0, 0, 1], "material": "m" } ],
-    "particles": [ { "type": "fill", "species": "p", "count": 50, "arrangement": "lattice",
-                     "region": { "type": "box", "min": [-0.02, -0.02, 0.0], "max": [0.02, 0.02, 0.04] },
-                     "velocity": [0, 0, -0.5] } ],
-    "pipeline": [
-      { "plugin": "body.gravity" },
-      { "plugin": "contact.hertz_mindlin", "params": { "restitution": 0.73, "friction": 0.456 } }
-    ]
-  })");
-}
+json small_scene() { return ::granula::test::falling_bed(200, 1e-4); }
 
 void write_json(const fs::path& p, const json& j) { std::ofstream(p) << j.dump(2); }
 

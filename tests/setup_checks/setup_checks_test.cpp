@@ -18,6 +18,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "support/falling_bed.hpp"
 #include "support/granula_cli.hpp"
 
 #include "io/run_folder.hpp"
@@ -39,23 +40,7 @@ Result run_cli(const std::string& args, const fs::path& dir) {
 }
 
 // 50 pellets in a lattice above a floor, falling: valid as it stands.
-json small_scene() {
-  return json::parse(R"({
-    "time": { "dt": 2e-6, "steps": 20 },
-    "domain": { "min": [-0.05, -0.05, -0.01], "max": [0.05, 0.05, 0.1] },
-    "output": { "interval": 1e-5 },
-    "materials": [ { "name": "m", "density": 2922, "youngs_modulus": 1.68e9, "poisson_ratio": 0.25 } ],
-    "species": [ { "name": "p", "material": "m", "radius": 2.1e-3 } ],
-    "walls": [ { "name": "floor", "type": "plane", "point": [0, 0, 0], "normal": [0, 0, 1], "material": "m" } ],
-    "particles": [ { "type": "fill", "species": "p", "count": 50, "arrangement": "lattice",
-                     "region": { "type": "box", "min": [-0.02, -0.02, 0.0], "max": [0.02, 0.02, 0.04] },
-                     "velocity": [0, 0, -0.5] } ],
-    "pipeline": [
-      { "plugin": "body.gravity" },
-      { "plugin": "contact.hertz_mindlin", "params": { "restitution": 0.73, "friction": 0.456 } }
-    ]
-  })");
-}
+json small_scene() { return ::granula::test::falling_bed(20, 1e-5); }
 
 void write_json(const fs::path& p, const json& j) { std::ofstream(p) << j.dump(2); }
 void write_text(const fs::path& p, const std::string& text) { std::ofstream(p) << text; }
